@@ -15,6 +15,7 @@ option(LFB_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
 option(LFB_TESTS "Build the tests" ON)
 option(LFB_BENCH "Build the benchmarks" ON)
 set(LFB_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
+option(LFB_FUZZ "Build the libFuzzer targets (needs clang and libclang-rt-dev)" OFF)
 
 # --- dependencies: Debian packages only (see README) -----------------------------------------
 macro(lfb_require pkg debian)
@@ -45,6 +46,14 @@ if(LFB_SANITIZE)
   target_compile_options(lfb_flags INTERFACE -fsanitize=${LFB_SANITIZE} -fno-omit-frame-pointer
                                              -fno-sanitize-recover=all)
   target_link_options(lfb_flags INTERFACE -fsanitize=${LFB_SANITIZE})
+endif()
+if(LFB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LFB_FUZZ needs clang (apt-get install clang libclang-rt-dev) and "
+                        "CMAKE_CXX_COMPILER=clang++; the preset `ci-clang` sets both")
+  endif()
+  # Coverage for libFuzzer in everything the fuzz targets reach; only they link its main().
+  target_compile_options(lfb_flags INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 # --- generated headers: version, embedded cases ----------------------------------------------
@@ -91,23 +100,27 @@ target_link_libraries(lfb PUBLIC OpenMP::OpenMP_CXX lfb_flags nlohmann_json::nlo
                       PRIVATE tomlplusplus::tomlplusplus)
 
 # --- the program -----------------------------------------------------------------------------
-add_executable(lfb_app
-  app/main.cpp
+# The subcommands are a library of their own so that the fuzz target can call `lfb check` as the
+# program does.
+add_library(lfb_commands STATIC
   app/case_loading.cpp
   app/check_command.cpp
   app/plot_command.cpp
   app/run_command.cpp
   app/sweep_command.cpp
 )
+target_include_directories(lfb_commands PUBLIC ${CMAKE_SOURCE_DIR}/app)
+target_link_libraries(lfb_commands PUBLIC lfb nlohmann_json::nlohmann_json)
+add_executable(lfb_app app/main.cpp)
 set_target_properties(lfb_app PROPERTIES OUTPUT_NAME lfb)
-target_link_libraries(lfb_app PRIVATE lfb CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(lfb_app PRIVATE lfb_commands CLI11::CLI11)
 # MPI is optional: `lfb sweep` under mpirun spreads its runs over the ranks when it is there.
 option(LFB_MPI "Build lfb sweep with MPI (needs libopenmpi-dev)" ON)
 if(LFB_MPI)
   find_package(MPI COMPONENTS CXX QUIET)
   if(MPI_CXX_FOUND)
-    target_link_libraries(lfb_app PRIVATE MPI::MPI_CXX)
-    target_compile_definitions(lfb_app PRIVATE LFB_WITH_MPI)
+    target_link_libraries(lfb_commands PUBLIC MPI::MPI_CXX)
+    target_compile_definitions(lfb_commands PRIVATE LFB_WITH_MPI)
     set(LFB_MPIEXEC ${MPIEXEC_EXECUTABLE})  # the tests run a sweep under it
     message(STATUS "lfb sweep: MPI found (${MPI_CXX_LIBRARY_VERSION_STRING})")
   else()
@@ -124,3 +137,4 @@ endif()
 if(LFB_BENCH)
   add_subdirectory(bench)
 endif()
+add_subdirectory(fuzz)

@@ -123,6 +123,32 @@ int check_command(const CheckOptions& opt) {
       std::printf(
           "  warning: u_sf is at or above the terminal velocity: the bed will be carried to the "
           "lid\n");
+    if (l.superficial_velocity_m_s >= k.terminal_velocity_m_s || bed_height > c.column.height_m) {
+      // Carried to the lid, the bed packs against it (solid fraction about 0.6) and every
+      // particle pushes up with its drag less its buoyant weight; the top layer (about 0.7 of the
+      // cross-section covered) carries it all, and its spring takes it as overlap.
+      const double net_up_n =
+          liquid.drag_on_resting_particle(1.0 - 0.6).z - sphere.buoyant_weight_n();
+      if (net_up_n > 0.0) {
+        const double lid_load_n = static_cast<double>(count) * net_up_n;
+        const double top_layer =
+            std::max(1.0, 0.7 * c.column.cross_section_m2() / (0.25 * std::numbers::pi * d * d));
+        std::printf(
+            "  lid load, bed packed   %.3g N (%.3g N on each of ~%.0f particles at the lid)\n",
+            lid_load_n, lid_load_n / top_layer, top_layer);
+        if (c.contact.law == NormalLaw::linear_spring_dashpot) {
+          const double overlap_share = lid_load_n / top_layer / c.contact.stiffness_n_m / d;
+          std::printf("  lid overlap, estimated %.3g of a diameter\n", overlap_share);
+          if (overlap_share > 0.5 * c.contact.max_overlap_fraction)
+            std::printf(
+                "  warning: the particles pressed on the lid would overlap it by about %.2g of a "
+                "diameter (contact.max_overlap_fraction = %.2g): the run is likely to stop there; "
+                "contact.stiffness_n_m of %.3g N/m or more holds the load within a tenth of a "
+                "diameter (check the time step against it)\n",
+                overlap_share, c.contact.max_overlap_fraction, lid_load_n / top_layer / (0.1 * d));
+        }
+      }
+    }
   }
   const double fraction = static_cast<double>(count) * volume / c.column.volume_m3();
   std::printf("  solid fraction, column %.4g\n", fraction);

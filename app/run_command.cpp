@@ -112,6 +112,7 @@ int run_command(const RunOptions& opt) {
                                     "resume " +
                                     out.string() + "`, or use --force");
     initial = make_initial_particles(loaded.value, loaded.base_dir);
+    ensure_writable_directory(out, "--out");
   } catch (const InputError& e) {
     std::fprintf(stderr, "lfb: error: %s\n", e.what());
     return kExitBadInput;
@@ -203,11 +204,12 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
 
+  RunRecord record;
+  bool started = false;  // the time series holds rows of this run that are worth keeping
   try {
     fs::create_directories(out);
     std::unique_ptr<Simulation> sim;
     std::unique_ptr<BedMeasurement> meters;
-    RunRecord record;
     if (opt.resume) {
       // The newest checkpoint that is whole and intact; a damaged one is reported and skipped.
       for (const fs::path& path : checkpoints(out)) {
@@ -276,6 +278,13 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
     const auto sample_every = every(c.output.interval_s);
     const auto checkpoint_every = every(c.output.checkpoint_interval_s);
     const auto vtk_every = every(c.output.vtk_interval_s);
+    // A state gone bad stops the run before anything of it is written out or checkpointed: the
+    // last checkpoint stays the last good one, the time series ends at the last good sample.
+    auto check_health = [&] {
+      if (const std::string bad = sim->problem(c.contact.max_overlap_fraction); !bad.empty())
+        throw SimulationError(bad);
+    };
+    started = true;
     bool interrupted = false;
     while (sim->step_index() < total_steps) {
       if (g_stop.load(std::memory_order_relaxed)) {
@@ -285,23 +294,20 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
       sim->step();
       meters->observe(*sim);
       const std::uint64_t k = sim->step_index();
-      if (k % sample_every == 0 || k == total_steps) {
-        // A state gone bad stops the run before it is written out or checkpointed: the last
-        // checkpoint stays the last good one.
-        if (const std::string bad = sim->problem(c.contact.max_overlap_fraction); !bad.empty())
-          throw SimulationError(bad);
+      const bool sample = k % sample_every == 0 || k == total_steps;
+      const bool frame = vtk && k % vtk_every == 0;
+      const bool save = k % checkpoint_every == 0 && k < total_steps;
+      if (sample || frame || save) check_health();
+      if (sample) {
         record.series += timeseries_row(*sim);
         progress.update(sim->time_s());
       }
-      if (vtk && k % vtk_every == 0) write_vtk_frame(*vtk, *sim);
-      if (k % checkpoint_every == 0 && k < total_steps) {
-        if (const std::string bad = sim->problem(c.contact.max_overlap_fraction); !bad.empty())
-          throw SimulationError(bad);
-        write_checkpoint(out, c, *sim, *meters, record, seconds_since(start));
-      }
+      if (frame) write_vtk_frame(*vtk, *sim);
+      if (save) write_checkpoint(out, c, *sim, *meters, record, seconds_since(start));
     }
     const double wall = record.wall_s + seconds_since(start);
     if (interrupted) {
+      check_health();
       // Nothing finished is lost: a checkpoint to resume from, and the outputs so far.
       write_checkpoint(out, c, *sim, *meters, record, seconds_since(start));
       write_file_atomically(out / "timeseries.csv", record.series);
@@ -382,6 +388,20 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lfb: error: %s\n", e.what());
+    // What finished stays usable: the samples up to the last good one (when they can still be
+    // written) and the last checkpoint, which the failure never overwrote.
+    if (started) {
+      try {
+        write_file_atomically(out / "timeseries.csv", record.series);
+      } catch (const std::exception&) {
+        // the disk that failed the run may refuse this too; the checkpoint still holds it
+      }
+    }
+    std::error_code ec;
+    if (const auto kept = checkpoints(out); !kept.empty())
+      std::fprintf(
+          stderr, "lfb: the last checkpoint is kept: %s%s\n", kept.front().string().c_str(),
+          fs::exists(out / "timeseries.csv", ec) ? " (and timeseries.csv up to the failure)" : "");
     return kExitRunFailed;
   }
   return 0;
@@ -396,6 +416,7 @@ int resume_command(const ResumeOptions& opt) {
     if (!fs::exists(dir / "case.toml"))
       throw InputError(dir.string(), "is not an lfb run directory (no case.toml)");
     loaded = {read_case_file(dir / "case.toml"), (dir / "case.toml").string(), dir.string()};
+    ensure_writable_directory(dir, "run directory");
   } catch (const InputError& e) {
     std::fprintf(stderr, "lfb: error: %s\n", e.what());
     return kExitBadInput;

@@ -195,6 +195,7 @@ int sweep_command(const SweepOptions& opt) {
           "--out", out.string() + " already holds a finished sweep; use --force to run it again");
     if (fs::exists(out) && !fs::is_directory(out))
       throw InputError("--out", out.string() + " exists and is not a directory");
+    if (root) ensure_writable_directory(out, "--out");
   } catch (const InputError& e) {
     if (root) std::fprintf(stderr, "lfb: error: %s\n", e.what());
     return kExitBadInput;

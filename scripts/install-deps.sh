@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Installs what lfb needs from Debian 12's packages, only the ones that are missing.
 set -euo pipefail
+# clang, its sanitizer and fuzzer runtimes, libomp and clang-tidy serve the test command's
+# sanitizer, fuzz and clang-tidy steps (scripts/test.sh); building and running lfb needs only g++.
 packages=(g++ cmake ninja-build clang-format libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
-          libgtest-dev libbenchmark-dev gnuplot-nox libopenmpi-dev openmpi-bin)
+          libgtest-dev libbenchmark-dev gnuplot-nox libopenmpi-dev openmpi-bin
+          clang libclang-rt-14-dev libomp-dev clang-tidy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

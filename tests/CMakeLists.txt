@@ -2,11 +2,26 @@ lfb_require(GTest libgtest-dev)
 include(GoogleTest)
 
 # One executable per folder of src/lfb, plus the whole-physics validation cases.
+# `lfb_test(name [THREADED] [LONG gtest-filter] sources...)`: THREADED labels its tests `threads`
+# (the ThreadSanitizer presets run those); the tests LONG matches are labelled `long` (minutes
+# under the sanitizers, whose presets leave them out; the release build runs them).
 function(lfb_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(arg "THREADED" "LONG" "" ${ARGN})
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE lfb GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(labels "")
+  if(arg_THREADED)
+    set(labels threads)
+  endif()
+  if(arg_LONG)
+    gtest_discover_tests(${name} TEST_FILTER ${arg_LONG} DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 900 LABELS long)
+    gtest_discover_tests(${name} TEST_FILTER -${arg_LONG} DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 600 LABELS "${labels}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${labels}")
+  endif()
 endfunction()
 
 lfb_test(test_core core/test_random.cpp core/test_particles.cpp)
@@ -18,12 +33,14 @@ lfb_test(test_geometry geometry/test_insertion.cpp geometry/test_axial_cells.cpp
 lfb_test(test_contact contact/test_linear_spring_dashpot.cpp contact/test_hertz_mindlin.cpp
          contact/test_wet_restitution.cpp
          contact/test_neighbor_list.cpp)
-lfb_test(test_fluid fluid/test_liquid_model.cpp fluid/test_drag.cpp)
+lfb_test(test_fluid THREADED fluid/test_liquid_model.cpp fluid/test_drag.cpp)
 lfb_test(test_measure measure/test_wall_impulse_meter.cpp measure/test_block_average.cpp measure/test_steady_state.cpp measure/test_bed_profile.cpp)
-lfb_test(test_sim sim/test_determinism.cpp)
+lfb_test(test_sim THREADED sim/test_determinism.cpp)
 lfb_test(test_io io/test_case_reader.cpp io/test_particle_file.cpp io/test_plots.cpp io/test_vtk_writer.cpp)
 target_link_libraries(test_io PRIVATE tomlplusplus::tomlplusplus)
-lfb_test(test_validation validation/test_restitution.cpp validation/test_energy_conservation.cpp
+lfb_test(test_validation
+         LONG "GranularGasPressure.*:*BedExpansion*:TerminalVelocity.EveryClosure*:SettledBed.*"
+         validation/test_restitution.cpp validation/test_energy_conservation.cpp
          validation/test_settled_bed.cpp validation/test_rolling.cpp
          validation/test_terminal_velocity.cpp validation/test_bed_expansion.cpp
          validation/test_wall_pressure.cpp)
@@ -46,10 +63,21 @@ add_test(NAME app.bad_input COMMAND ${CMAKE_COMMAND} -DLFB=$<TARGET_FILE:lfb_app
 add_test(NAME app.sweep COMMAND ${CMAKE_COMMAND} -DLFB=$<TARGET_FILE:lfb_app>
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep_work -DMPIEXEC=${LFB_MPIEXEC}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/app/test_sweep.cmake)
+set_tests_properties(app.sweep PROPERTIES LABELS threads)  # its -j 2 pool of jobs
 
 add_test(NAME app.resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_resume.sh
          $<TARGET_FILE:lfb_app> ${CMAKE_CURRENT_BINARY_DIR}/resume_work)
 set_tests_properties(app.resume PROPERTIES TIMEOUT 900)
+add_test(NAME app.disk COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_disk.sh
+         $<TARGET_FILE:lfb_app> ${CMAKE_CURRENT_BINARY_DIR}/disk_work)
+set_tests_properties(app.disk PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+add_test(NAME app.edges COMMAND ${CMAKE_COMMAND} -DLFB=$<TARGET_FILE:lfb_app>
+         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/edges_work -P ${CMAKE_CURRENT_SOURCE_DIR}/app/test_edges.cmake)
+set_tests_properties(app.edges PROPERTIES LABELS long TIMEOUT 900)
+# Minutes under the sanitizers: labelled long.
+add_test(NAME app.million COMMAND ${CMAKE_COMMAND} -DLFB=$<TARGET_FILE:lfb_app>
+         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/million_work -P ${CMAKE_CURRENT_SOURCE_DIR}/app/test_million.cmake)
+set_tests_properties(app.million PROPERTIES LABELS long TIMEOUT 900)
 
 # The layering of design.md: a folder may include only the folders listed before it.
 add_test(NAME architecture.layering COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR}

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # A run killed with SIGKILL at random moments and resumed each time, and one stopped with Ctrl-C
 # (SIGINT), end with results identical bit for bit to the run that was never interrupted; a
-# truncated newest checkpoint is refused and the one before it used.
+# truncated or corrupted newest checkpoint is refused and the one before it used.
 # Usage: test_resume.sh LFB WORKDIR
 set -euo pipefail
+source "$(dirname "$0")/helpers.sh"
 lfb=$1
 work=$2
 rm -rf "$work" && mkdir -p "$work"
@@ -85,18 +86,21 @@ modes=(--set time.duration_s=1.0 --set output.checkpoint_interval_s=0.05 --quiet
        --set liquid.drag_coefficient_update=\"interval\" --set liquid.fluctuations=\"redraw\")
 "$lfb" run --out "$work/modes_ref" "${modes[@]}"
 interrupt_after_two_checkpoints "$work/modes" "${modes[@]}"
-"$lfb" resume "$work/modes" --quiet
+# One byte of the newest checkpoint flipped in the middle (its size stays right): the checksum
+# refuses it, with a message, and the one before it resumes.
+newest=$(ls "$work/modes/checkpoint/"*.ckpt | sort | tail -1)
+middle=$(( $(stat -c %s "$newest") / 2 ))
+byte=$(od -An -tu1 -j "$middle" -N1 "$newest" | tr -d ' ')
+printf "$(printf '\\%03o' $(( byte ^ 1 )))" | dd of="$newest" bs=1 seek="$middle" conv=notrunc 2>/dev/null
+"$lfb" resume "$work/modes" --quiet 2> "$work/corrupt.err"
+grep -q "checksum mismatch" "$work/corrupt.err" ||
+  { echo "no word of the corrupted checkpoint:"; cat "$work/corrupt.err"; exit 1; }
 for f in particles.csv timeseries.csv profiles.csv; do
   cmp -s "$work/modes_ref/$f" "$work/modes/$f" || { echo "$f differs (wet, friction, interval, redraw)"; exit 1; }
 done
 
 # An interrupted run is not overwritten by a new one without --force.
-"$lfb" run --out "$work/half" "${opts[@]}" & pid=$!
-for _ in $(seq 1 6000); do
-  ls "$work/half/checkpoint/"*.ckpt >/dev/null 2>&1 && break
-  sleep 0.01
-done
-kill -KILL "$pid"; wait "$pid" 2>/dev/null || true
+stop_after_first_checkpoint KILL "$lfb" "$work/half" "${opts[@]}"
 status=0; "$lfb" run --out "$work/half" "${opts[@]}" 2>/dev/null || status=$?
 [ "$status" -eq 2 ] || { echo "a new run over an interrupted one gave $status, expected 2"; exit 1; }
 

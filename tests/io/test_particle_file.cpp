@@ -56,4 +56,26 @@ TEST(ParticleFile, BadRowsNameTheLine) {
                InputError);
 }
 
+// Found by fuzz_particle_file: an id of 1e308 was cast to an integer (undefined behaviour), and
+// nan or inf passed for positions and velocities. Each is refused with the line and the column.
+TEST(ParticleFile, NumbersMustBeFiniteAndIdsIntegersOfAtMost2To53) {
+  auto refusal = [](const std::string& name, const std::string& row) {
+    try {
+      read_particles_csv(temp_file(name, "id,x,y,z,vx,vy,vz\n" + row + "\n"), 0.008, 2500);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refusal("big_id.csv", "1e308,0,0,0.1,0,0,0").find("id must be an integer"),
+            std::string::npos);
+  EXPECT_NE(refusal("half_id.csv", "1.5,0,0,0.1,0,0,0").find("id must be an integer"),
+            std::string::npos);
+  EXPECT_NE(refusal("nan_x.csv", "1,nan,0,0.1,0,0,0").find("'nan' in column 'x' is not finite"),
+            std::string::npos);
+  EXPECT_NE(refusal("inf_vz.csv", "1,0,0,0.1,0,0,-inf").find("column 'vz' is not finite"),
+            std::string::npos);
+  EXPECT_EQ(refusal("max_id.csv", "9007199254740992,0,0,0.1,0,0,0"), "accepted");
+}
+
 }  // namespace lfb

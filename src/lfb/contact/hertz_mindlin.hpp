@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lfb {
 
@@ -34,9 +35,9 @@ struct HertzMindlin {
     return {4.0 / 3.0 * effective_modulus_pa * sqrt_r,
             2.0 * std::sqrt(5.0 / 6.0) * beta_abs *
                 std::sqrt(2.0 * effective_modulus_pa * sqrt_r * effective_mass_kg),
-            repulsive_only ? 0.0 : -INFINITY};
+            repulsive_only ? 0.0 : -std::numeric_limits<double>::infinity()};
   }
-  double force(double overlap_m, double approach_speed_m_s, const Pair& c) const {
+  static double force(double overlap_m, double approach_speed_m_s, const Pair& c) {
     const double root = std::sqrt(std::max(overlap_m, 0.0));
     return std::max(c.spring * root * overlap_m + c.damping * std::sqrt(root) * approach_speed_m_s,
                     c.floor);

@@ -18,7 +18,7 @@ ClampedCollision clamped_collision(double zeta) {
   // there is no period at all: e keeps falling towards 0 as ζ → ∞, Schwager & Pöschel 2007.)
   if (zeta <= 0.0) return {1.0, std::numbers::pi, 0.0};
   const double a = 2.0 * zeta * zeta - 1.0;
-  double t, s, ds;
+  double t = 0.0, s = 0.0, ds = 0.0;
   if (zeta < 1.0) {
     const double w = std::sqrt(1.0 - zeta * zeta);
     t = std::atan2(2.0 * zeta * w, a) / w;  // tan(ωt) = 2ζω / (2ζ² − 1), ωt in (0, π)

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lfb {
 
@@ -59,7 +60,8 @@ struct LinearSpringDashpot {
     double floor;    // the least force: 0 when repulsive only, else −∞
   };
   Pair pair(double effective_mass_kg, double /*effective_radius_m*/) const {
-    return {damping_coefficient(effective_mass_kg), repulsive_only ? 0.0 : -INFINITY};
+    return {damping_coefficient(effective_mass_kg),
+            repulsive_only ? 0.0 : -std::numeric_limits<double>::infinity()};
   }
 
   /// Normal force magnitude [N], positive = repulsive.

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "lfb/contact/linear_spring_dashpot.hpp"
 
@@ -55,8 +56,8 @@ struct WetLinearSpringDashpot {
     double diameter_m;  // the d of the Stokes number
   };
   Pair pair(double effective_mass_kg, double effective_radius_m) const {
-    return {kNoImpact, repulsive_only ? 0.0 : -INFINITY, effective_mass_kg,
-            (wall ? 2.0 : 4.0) * effective_radius_m};
+    return {kNoImpact, repulsive_only ? 0.0 : -std::numeric_limits<double>::infinity(),
+            effective_mass_kg, (wall ? 2.0 : 4.0) * effective_radius_m};
   }
 
   /// ζ that makes a free collision of this law rebound at e. Always the exact one: under the

@@ -29,16 +29,19 @@ inline std::uint64_t fnv1a64(std::string_view bytes) {
 
 class ArchiveWriter {
  public:
+  // The bytes of a trivially copyable value, as the archive stores them.
+  static const char* bytes_of(const void* p) { return static_cast<const char*>(p); }
+
   template <class T>
   void put(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
-    bytes_.append(reinterpret_cast<const char*>(&v), sizeof v);
+    bytes_.append(bytes_of(&v), sizeof v);
   }
   template <class T>
   void put(const std::vector<T>& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     put(static_cast<std::uint64_t>(v.size()));
-    if (!v.empty()) bytes_.append(reinterpret_cast<const char*>(v.data()), sizeof(T) * v.size());
+    if (!v.empty()) bytes_.append(bytes_of(v.data()), sizeof(T) * v.size());
   }
   void put(const std::vector<bool>&) = delete;
   void put(const std::string& s) {
@@ -49,10 +52,10 @@ class ArchiveWriter {
   std::string framed() const {
     std::string out = "LFBCKPT1";
     const auto size = static_cast<std::uint64_t>(bytes_.size());
-    out.append(reinterpret_cast<const char*>(&size), sizeof size);
+    out.append(bytes_of(&size), sizeof size);
     out += bytes_;
     const std::uint64_t sum = fnv1a64(bytes_);
-    out.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+    out.append(bytes_of(&sum), sizeof sum);
     return out;
   }
 
@@ -64,15 +67,15 @@ class ArchiveReader {
  public:
   /// Checks the frame; throws SimulationError naming `what` when it is not a whole, intact
   /// checkpoint.
-  ArchiveReader(std::string framed, const std::string& what) : what_(what) {
+  ArchiveReader(std::string framed, std::string what) : what_(std::move(what)) {
     if (framed.size() < 24 || framed.compare(0, 8, "LFBCKPT1") != 0)
       fail("not an lfb checkpoint (or cut short before its header)");
-    std::uint64_t size;
+    std::uint64_t size = 0;
     std::memcpy(&size, framed.data() + 8, sizeof size);
     if (framed.size() != 16 + size + 8)
       fail("truncated: " + std::to_string(framed.size()) + " bytes, the header says " +
            std::to_string(16 + size + 8));
-    std::uint64_t sum;
+    std::uint64_t sum = 0;
     std::memcpy(&sum, framed.data() + 16 + size, sizeof sum);
     payload_ = framed.substr(16, size);
     if (fnv1a64(payload_) != sum) fail("checksum mismatch: the file is corrupted");
@@ -92,8 +95,7 @@ class ArchiveReader {
   void get(std::vector<T>& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     const auto n = get<std::uint64_t>();
-    if (n > (payload_.size() - pos_) / (sizeof(T) > 0 ? sizeof(T) : 1))
-      fail("an array runs past the end");
+    if (n > (payload_.size() - pos_) / sizeof(T)) fail("an array runs past the end");
     v.resize(n);
     if (n > 0) take(v.data(), sizeof(T) * n);
   }

@@ -9,8 +9,6 @@
 
 #include "lfb/core/parallel.hpp"
 
-#include "lfb/core/parallel.hpp"
-
 namespace lfb {
 
 inline constexpr std::size_t kSumBlock = 512;

@@ -1,6 +1,7 @@
 #include "lfb/core/particles.hpp"
 
 #include <algorithm>
+#include <array>
 #include <numbers>
 #include <numeric>
 
@@ -25,9 +26,19 @@ void Particles::add(std::int64_t particle_id, Vec3 position, Vec3 velocity, doub
   inv_inertia.push_back(1.0 / (0.4 * m * r * r));
 }
 
+namespace {
+// Every per-particle array of doubles, in the order checkpoints store them (P: const or not).
+template <class P>
+auto all_double_arrays(P& p) {
+  return std::array{&p.x,  &p.y,      &p.z,    &p.vx,       &p.vy,         &p.vz, &p.fx,
+                    &p.fy, &p.fz,     &p.wx,   &p.wy,       &p.wz,         &p.tx, &p.ty,
+                    &p.tz, &p.radius, &p.mass, &p.inv_mass, &p.inv_inertia};
+}
+}  // namespace
+
 std::vector<std::vector<double>*> Particles::double_arrays() {
-  return {&x,  &y,  &z,  &vx, &vy, &vz,     &fx,   &fy,       &fz,         &wx,
-          &wy, &wz, &tx, &ty, &tz, &radius, &mass, &inv_mass, &inv_inertia};
+  const auto all = all_double_arrays(*this);
+  return {all.begin(), all.end()};
 }
 
 void Particles::reorder(std::span<const std::uint32_t> new_to_old) {
@@ -38,7 +49,7 @@ void Particles::reorder(std::span<const std::uint32_t> new_to_old) {
 
 void Particles::save(ArchiveWriter& out) const {
   out.put(id);
-  for (auto* a : const_cast<Particles*>(this)->double_arrays())
+  for (const auto* a : all_double_arrays(*this))
     out.put(*a);
 }
 

@@ -35,7 +35,7 @@ double CounterRng::normal_tail(std::int32_t hz, std::uint32_t iz) {
   for (;;) {
     const double x = hz * t.w[iz];
     if (iz == 0) {
-      double tail, y;
+      double tail = 0.0, y = 0.0;
       do {
         tail = -std::log(uniform()) / r;
         y = -std::log(uniform());

@@ -20,10 +20,12 @@ constexpr std::uint64_t kRedrawStream = std::uint64_t{1} << 63;
 
 LiquidModel::LiquidModel(const LiquidSettings& s, const Column& column, double d, double rho_p,
                          double g, std::uint64_t seed)
-    : s_(s), seed_(seed), cells_(column, s.cell_height_m) {
+    : s_(s),
+      buoyancy_per_volume_(s.density_kg_m3 * g),
+      diameter_m_(d),
+      seed_(seed),
+      cells_(column, s.cell_height_m) {
   const SphereInLiquid sphere{d, rho_p, s.density_kg_m3, s.viscosity_pa_s, g};
-  buoyancy_per_volume_ = s.density_kg_m3 * g;
-  diameter_m_ = d;
   // Single-particle calibration (physics.md §2): scale C_d0 so an isolated sphere settles at v_t.
   if (s.drag == DragClosure::di_felice) {
     constants_.cd_factor = s.terminal_velocity_m_s > 0.0

@@ -61,11 +61,9 @@ constexpr int kQuadrature = 24;      // points per axis of the normalisation qua
 }  // namespace
 
 ParticleKernelVoidage::ParticleKernelVoidage(const Column& column, double sigma_m)
-    : column_(column), sigma_m_(sigma_m) {
+    : column_(column), sigma_m_(sigma_m), table_nr_(48), table_nz_(24) {
   // Tabulate the inside fraction once on (r, ζ) nodes, ζ the distance to the nearer end, over
   // [0, R] × [0, 3σ]; beyond 3σ from both ends only the side wall cuts the kernel.
-  table_nr_ = 48;
-  table_nz_ = 24;
   table_.assign(static_cast<std::size_t>(table_nr_ + 1) * (table_nz_ + 1), 0.0);
   const double cut = kTruncation * sigma_m_, R = column.radius_m();
   const double step = 2.0 * cut / kQuadrature;
@@ -104,7 +102,7 @@ double ParticleKernelVoidage::inside_fraction(double r, double z) const {
          ta * ((1 - tb) * at(a + 1, b) + tb * at(a + 1, b + 1));
 }
 
-void ParticleKernelVoidage::update(const Particles& p, const AxialCells&,
+void ParticleKernelVoidage::update(const Particles& p, const AxialCells& /*cells*/,
                                    std::vector<double>& seen) {
   const std::size_t n = p.size();
   seen.assign(n, 0.0);

@@ -21,6 +21,11 @@ namespace lfb {
 
 class VoidageModel {
  public:
+  VoidageModel() = default;
+  VoidageModel(const VoidageModel&) = delete;
+  VoidageModel& operator=(const VoidageModel&) = delete;
+  VoidageModel(VoidageModel&&) = delete;
+  VoidageModel& operator=(VoidageModel&&) = delete;
   virtual ~VoidageModel() = default;
   /// Fills seen[i] with the solid fraction particle i sees; `cells` is already updated.
   virtual void update(const Particles& p, const AxialCells& cells, std::vector<double>& seen) = 0;

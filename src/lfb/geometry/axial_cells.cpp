@@ -12,14 +12,18 @@ double sphere_volume_below(double zc, double r, double t) {
   return std::numbers::pi * h * h * (3.0 * r - h) / 3.0;
 }
 
-AxialCells::AxialCells(const Column& column, double cell_height_m) {
-  const auto n =
-      static_cast<std::size_t>(std::max(1.0, std::round(column.height_m / cell_height_m)));
-  height_m_ = column.height_m / static_cast<double>(n);
-  cell_volume_m3_ = column.cross_section_m2() * height_m_;
-  solid_volume_m3_.assign(n, 0.0);
-  solid_fraction_.assign(n, 0.0);
+namespace {
+// The column's height in whole cells, the nearest to the asked cell height.
+std::size_t cell_count(const Column& column, double cell_height_m) {
+  return static_cast<std::size_t>(std::max(1.0, std::round(column.height_m / cell_height_m)));
 }
+}  // namespace
+
+AxialCells::AxialCells(const Column& column, double cell_height_m)
+    : height_m_(column.height_m / static_cast<double>(cell_count(column, cell_height_m))),
+      cell_volume_m3_(column.cross_section_m2() * height_m_),
+      solid_volume_m3_(cell_count(column, cell_height_m), 0.0),
+      solid_fraction_(solid_volume_m3_.size(), 0.0) {}
 
 std::size_t AxialCells::cell_of(double z_m) const {
   const double f = z_m / height_m_;

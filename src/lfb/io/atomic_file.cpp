@@ -45,4 +45,19 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   if (::rename(tmp.c_str(), path.c_str()) != 0) fail("rename");
 }
 
+void ensure_writable_directory(const std::filesystem::path& dir, const std::string& key) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(key, "cannot create " + dir.string() + ": " + ec.message());
+  if (!std::filesystem::is_directory(dir))
+    throw InputError(key, dir.string() + " exists and is not a directory");
+  try {
+    const auto probe = dir / (".lfb-write-test." + std::to_string(::getpid()));
+    write_file_atomically(probe, "lfb checks that it can write here\n");
+    std::filesystem::remove(probe, ec);
+  } catch (const SimulationError& e) {
+    throw InputError(key, dir.string() + " is not writable (" + e.what() + ")");
+  }
+}
+
 }  // namespace lfb

@@ -3,11 +3,17 @@
 // is flushed to disk, then renamed over it. A crash leaves the old file or the new one, never half.
 
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 namespace lfb {
 
 /// Writes `content` to `path` atomically. Throws SimulationError naming the path on failure.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
+
+/// Creates `dir` if need be and proves it writable by writing and removing a small file in it,
+/// so that a read-only or full file system is found before any time is spent. Throws InputError
+/// naming `key` (the option that named the directory) and the system's reason.
+void ensure_writable_directory(const std::filesystem::path& dir, const std::string& key);
 
 }  // namespace lfb

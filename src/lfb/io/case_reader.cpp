@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <set>
@@ -54,8 +55,10 @@ std::string fmt_num(double v) {
   return s.str();
 }
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 struct Range {
-  double lo = -INFINITY, hi = INFINITY;
+  double lo = -kInf, hi = kInf;
   bool lo_open = false, hi_open = false;
   bool contains(double v) const {
     return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
@@ -68,8 +71,8 @@ struct Range {
     return s;
   }
 };
-constexpr Range kPositive{0.0, INFINITY, true, false};
-constexpr Range kNonNegative{0.0, INFINITY, false, false};
+constexpr Range kPositive{0.0, kInf, true, false};
+constexpr Range kNonNegative{0.0, kInf, false, false};
 
 /// Reads one table, remembering which keys were read, so that leftovers can be reported.
 class Section {
@@ -81,7 +84,7 @@ class Section {
     known_.push_back(key);
     const toml::node* n = find(key);
     if (!n) return fallback;
-    double v;
+    double v = 0.0;
     if (auto f = n->value_exact<double>())
       v = *f;
     else if (auto i = n->value_exact<std::int64_t>())
@@ -437,7 +440,7 @@ void validate(const Case& c) {
             " of the volume they are inserted into, above random close packing (0.64)");
   // The time step must resolve the shortest contact: at least 20 steps per contact.
   const double m = c.particles.density_kg_m3 * volume;
-  double t_contact;
+  double t_contact = 0.0;
   std::string law_keys;
   if (c.contact.law == NormalLaw::linear_spring_dashpot) {
     const auto law = LinearSpringDashpot::from_restitution(

@@ -1,6 +1,7 @@
 #include "lfb/io/particle_file.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -53,10 +54,10 @@ Particles read_particles_csv(const std::filesystem::path& path, double default_d
   for (std::size_t k = 0; k < header.size(); ++k)
     col[header[k]] = k;
   for (const char* need : {"id", "x", "y", "z", "vx", "vy", "vz"})
-    if (!col.count(need))
+    if (!col.contains(need))
       throw InputError("particles.file", where + ": the header has no column '" + need +
                                              "' (expected id,x,y,z,vx,vy,vz[,diameter])");
-  const bool has_d = col.count("diameter") > 0;
+  const bool has_d = col.contains("diameter");
   Particles p;
   std::set<std::int64_t> ids;
   std::size_t line_no = 1;
@@ -75,11 +76,19 @@ Particles read_particles_csv(const std::filesystem::path& path, double default_d
       if (r.ec != std::errc() || r.ptr != s.data() + s.size())
         throw InputError("particles.file", where + ":" + std::to_string(line_no) + ": '" + s +
                                                "' in column '" + name + "' is not a number");
+      if (!std::isfinite(v))
+        throw InputError("particles.file", where + ":" + std::to_string(line_no) + ": '" + s +
+                                               "' in column '" + name + "' is not finite");
       return v;
     };
     const double idv = num("id");
+    // Within ±2^53 every integer is a double exactly (and the cast below is defined).
+    constexpr double kMaxId = 9007199254740992.0;
+    if (std::trunc(idv) != idv || std::abs(idv) > kMaxId)
+      throw InputError("particles.file", where + ":" + std::to_string(line_no) +
+                                             ": id must be an integer of at most 2^53");
     const auto id = static_cast<std::int64_t>(idv);
-    if (static_cast<double>(id) != idv || !ids.insert(id).second)
+    if (!ids.insert(id).second)
       throw InputError("particles.file",
                        where + ":" + std::to_string(line_no) + ": id must be a unique integer");
     const double d = has_d ? num("diameter") : default_diameter_m;

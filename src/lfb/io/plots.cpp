@@ -86,7 +86,7 @@ bool CsvTable::has(std::string_view column) const {
 
 std::vector<double> CsvTable::numbers(std::string_view column) const {
   const auto it = std::find(header.begin(), header.end(), column);
-  if (it == header.end()) return std::vector<double>(rows.size(), kNaN);
+  if (it == header.end()) return {std::vector<double>(rows.size(), kNaN)};
   const auto k = static_cast<std::size_t>(it - header.begin());
   std::vector<double> out;
   out.reserve(rows.size());
@@ -140,7 +140,7 @@ std::string run_gnuplot(const fs::path& dir, const std::string& script,
   if (!pipe) throw GnuplotError("cannot start gnuplot (" + command + ")");
   std::string output;
   char buf[4096];
-  std::size_t n;
+  std::size_t n = 0;
   while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0)
     output.append(buf, n);
   const int status = exit_status(::pclose(pipe));
@@ -223,7 +223,7 @@ class DatTable {
     const std::size_t rows = columns_.empty() ? 0 : columns_[0].size();
     for (std::size_t r = 0; r < rows; ++r) {
       for (std::size_t k = 0; k < columns_.size(); ++k) {
-        if (k) out += ' ';
+        if (k > 0) out += ' ';
         out += number(columns_[k][r], digits);
       }
       out += '\n';
@@ -277,7 +277,7 @@ std::string plot_command(const std::vector<std::string>& clauses) {
            "set autoscale xy\n";
   std::string s = "plot ";
   for (std::size_t i = 0; i < clauses.size(); ++i)
-    s += (i ? ", \\\n     " : "") + clauses[i];
+    s += (i > 0 ? ", \\\n     " : "") + clauses[i];
   return s + "\n";
 }
 

@@ -27,13 +27,13 @@ constexpr const char* time_array = "TimeValue";  // the field array ParaView rea
 
 template <class T>
 void append_bytes(std::string& out, const T& v) {
-  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+  out.append(static_cast<const char*>(static_cast<const void*>(&v)), sizeof v);
 }
 
 std::string number(double v) {
   char buf[32];
   const int n = std::snprintf(buf, sizeof buf, "%.17g", v);  // round-trips every double
-  return std::string(buf, static_cast<std::size_t>(n));
+  return {buf, static_cast<std::size_t>(n)};
 }
 
 std::string xml_attribute(std::string_view s) {
@@ -109,7 +109,7 @@ bool is_leftover_temporary(const std::string& name) {
 // The TimeValue a frame file carries, read from its XML header (before the binary section).
 double read_frame_time(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  std::string head(64 * 1024, '\0');
+  std::string head(std::size_t{64} * 1024, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
   const std::size_t appended = head.find("<AppendedData");
@@ -159,7 +159,7 @@ std::string particles_vtp(const Particles& p, double time_s, std::span<const dou
 
   const std::vector<std::uint32_t> order = p.order_by_id();  // row k holds slot order[k]
   const bool extra = !extra_name.empty();
-  AppendedArrays blocks(8 * 9 + n * 8 * (extra ? 13 : 12));
+  AppendedArrays blocks(std::size_t{8 * 9} + n * 8 * (extra ? 13U : 12U));
   const auto slot = [&](std::size_t k) { return order[k]; };
 
   const std::string id = blocks.add<std::int64_t>(

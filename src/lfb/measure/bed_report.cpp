@@ -66,7 +66,7 @@ BedReport analyse_bed(const BedSampler& sampler, const WallImpulseMeter& wall,
   const auto n_p = static_cast<double>(s.particle_count);
   if (total < 3) {
     r.valid = false;
-    r.warnings.push_back("the run is too short to measure anything (fewer than 3 samples)");
+    r.warnings.emplace_back("the run is too short to measure anything (fewer than 3 samples)");
     return r;
   }
 
@@ -327,7 +327,7 @@ BedReport analyse_bed(const BedSampler& sampler, const WallImpulseMeter& wall,
   }
   if (bed.reaches_top) {
     r.valid = false;
-    r.warnings.push_back("the bed fills the column to the top");
+    r.warnings.emplace_back("the bed fills the column to the top");
   }
   return r;
 }

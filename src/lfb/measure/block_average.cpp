@@ -91,7 +91,7 @@ SeedEstimate combine_seeds(std::span<const Estimate> runs) {
     c.mean = c.standard_error = c.within_error = c.between_error = kNaN;
     return c;
   }
-  const double n = static_cast<double>(runs.size());
+  const auto n = static_cast<double>(runs.size());
   // Unweighted: the seeds are equally long runs of one case, and weighting by 1/se² would let a
   // run whose error came out small by chance dominate (se is itself uncertain by ~1/√(2K)).
   double sum = 0.0, sum_var = 0.0;

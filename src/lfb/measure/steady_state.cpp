@@ -28,7 +28,7 @@ SteadyState detect_steady_state(std::span<const double> series, const SteadyStat
   std::vector<double> mser(last + 1);
   double mean = 0.0, m2 = 0.0;
   for (std::size_t j = k; j-- > 0;) {
-    const double count = static_cast<double>(k - j);
+    const auto count = static_cast<double>(k - j);
     const double delta = z[j] - mean;
     mean += delta / count;
     m2 += delta * (z[j] - mean);

@@ -55,12 +55,11 @@ void WallImpulseMeter::observe(const Particles& p, const WallLoads& loads, doubl
         tally_at(sample, bin).impulse_enduring += impulse;
       } else {
         Pending* last = c.pending > 0 ? &c.parts[c.pending - 1] : nullptr;
-        if (last && last->sample == sample && last->bin == bin)
-          last->impulse += impulse;
-        else if (c.pending < kPending)
+        const bool same_part = last != nullptr && last->sample == sample && last->bin == bin;
+        if (!same_part && c.pending < kPending)
           c.parts[c.pending++] = Pending{sample, bin, impulse};
-        else
-          last->impulse += impulse;  // more intervals than a collision spans: keep the last
+        else  // the same interval and slab, or more of them than a collision spans: the last
+          last->impulse += impulse;
         if (static_cast<double>(c.steps) * dt_s > s_.collisional_max_duration_s) {
           c.enduring = true;
           settle(c, true);

@@ -18,7 +18,7 @@ WallImpulseMeterSettings wall_settings(const Simulation& sim, double interval) {
   w.sample_interval_s = interval;
   // physics.md §5: contacts lasting at most two contact times are collisions, longer ones are
   // particles pressed against the wall by their neighbours.
-  double t_c;
+  double t_c = 0.0;
   if (c.contact.law == NormalLaw::linear_spring_dashpot) {
     t_c = LinearSpringDashpot::from_restitution(c.contact.stiffness_n_m, c.contact.wall_restitution,
                                                 c.contact.repulsive_only, c.contact.calibration)

@@ -47,7 +47,7 @@ Simulation::AnyModel Simulation::make_model(const Case& k) {
   return with_tangential(law(c.restitution), law(c.wall_restitution));
 }
 
-Simulation::Simulation(const Case& c, Particles particles, Members)
+Simulation::Simulation(const Case& c, Particles particles, Members /*unused*/)
     : case_data_(c),
       p_(std::move(particles)),
       nl_(c.column, c.contact.skin_m, std::max(p_.max_diameter(), c.particles.diameter_m)),
@@ -233,12 +233,17 @@ std::string Simulation::problem(double max_overlap_share) const {
              " has left the column (at r = " + std::to_string(std::hypot(p_.x[i], p_.y[i])) +
              " m, z = " + std::to_string(p_.z[i]) + " m)" + step_hint +
              ", or the superficial velocity too high for the lid";
-    const double worst_wall = std::max({loads_.side_overlap_m[i], r - p_.z[i], p_.z[i] + r - H});
+    const double lid_overlap = p_.z[i] + r - H;
+    const double worst_wall = std::max({loads_.side_overlap_m[i], r - p_.z[i], lid_overlap});
     if (worst_wall > max_overlap_share * 2.0 * r)
-      return at + std::to_string(p_.id[i]) + " overlaps a wall by " +
+      return at + std::to_string(p_.id[i]) + " overlaps " +
+             (worst_wall == lid_overlap ? "the lid" : "a wall") + " by " +
              std::to_string(worst_wall / (2.0 * r)) +
              " of its diameter: the contacts are too soft for the load (contact.stiffness_n_m)" +
-             step_hint;
+             (worst_wall == lid_overlap
+                  ? "; the liquid presses the bed on the lid (liquid.superficial_velocity_m_s at "
+                    "or near the terminal velocity?): `lfb check` estimates the stiffness needed"
+                  : step_hint);
     for (std::uint32_t j : nl_.of(i)) {
       const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], dz = p_.z[j] - p_.z[i];
       const double overlap = r + p_.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);

@@ -84,7 +84,7 @@ class Simulation {
   static AnyModel make_model(const Case& c);
   /// Sets the members both public constructors share; computes nothing.
   struct Members {};
-  Simulation(const Case& c, Particles particles, Members);
+  Simulation(const Case& c, Particles particles, Members /*unused*/);
   void rebuild_neighbors();
   /// Sets up the liquid model when the case has one (true then).
   bool make_liquid();
