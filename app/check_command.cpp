@@ -101,7 +101,10 @@ int check_command(const CheckOptions& opt) {
         static_cast<double>(count) * volume / (c.column.cross_section_m2() * eps_s);
     std::printf("  homogeneous bed        solid fraction %.4g, height %.4g m\n", eps_s, bed_height);
     const double v_inf = k.terminal_velocity_m_s;
-    if (l.superficial_velocity_m_s < v_inf) {
+    if (l.superficial_velocity_m_s < l.minimum_fluidization_velocity_m_s) {
+      std::printf("  packed bed             u_sf below u_mf (%.4g m/s): the bed does not expand\n",
+                  l.minimum_fluidization_velocity_m_s);
+    } else if (l.superficial_velocity_m_s < v_inf) {
       const double rz = 1.0 - richardson_zaki_liquid_fraction(l.superficial_velocity_m_s, v_inf,
                                                               kRichardsonZakiTurbulentExponent);
       std::printf(

@@ -53,14 +53,25 @@ expect_status(0 ${LFB} run --out ${WORK}/from_file --set particles.initial=file
 
 # A state gone bad stops the run with a message naming the step, the particle and the cause
 # (physics.md §2's k = 100 N/m is fine; at 0.5 N/m the bed sinks into the bottom), status 1.
+# It goes bad at step 300 (t = 0.03 s); checkpoints every 0.01 s: the one of step 200 is the last
+# good one and is kept, and timeseries.csv ends at the last good sample (t = 0.02 s).
 execute_process(COMMAND ${LFB} run --out ${WORK}/soft --set contact.stiffness_n_m=0.5
                 --set liquid.enabled=false --set time.duration_s=1 --set time.time_step_s=1e-4
-                --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 1 OR NOT err MATCHES "at step [0-9]+ .*particle [0-9]+ overlaps .*stiffness_n_m")
+                --set output.checkpoint_interval_s=0.01 --quiet
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "at step 300 .*particle [0-9]+ overlaps .*stiffness_n_m"
+   OR NOT err MATCHES "the last checkpoint is kept: [^\n]*step_000000000200.ckpt")
   message(FATAL_ERROR "soft contacts: exit ${rc}, message: ${err}")
 endif()
 if(EXISTS ${WORK}/soft/summary.json)
   message(FATAL_ERROR "a run that went bad wrote summary.json")
+endif()
+expect_files("a run that went bad" ${WORK}/soft/checkpoint step_000000000200.ckpt)
+expect_lines(${WORK}/soft/timeseries.csv 4 "a header and the samples at t = 0, 0.01, 0.02 s")
+# The kept checkpoint resumes (and goes bad again at the same step: the run is deterministic).
+execute_process(COMMAND ${LFB} resume ${WORK}/soft --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "at step 300 ")
+  message(FATAL_ERROR "resuming the kept checkpoint: exit ${rc}, message: ${err}")
 endif()
 
 # `lfb check` of a case that starts from a particle file counts the file's particles (two here).

@@ -71,4 +71,16 @@ TEST(Health, NonFiniteStateIsReportedWithTheParticle) {
   EXPECT_NE(why.find("time.time_step_s"), std::string::npos) << why;
 }
 
+// ... and a particle outside the column (a centre past the side wall by more than its radius).
+TEST(Health, AParticleOutsideTheColumnIsReported) {
+  Case c;
+  c.gravity.acceleration_m_s2 = 0.0;
+  Particles p;
+  p.add(3, {0, 0, 0.1}, {0, 0, 0}, 0.008, 2500);
+  p.add(4, {c.column.radius_m() + 0.0041, 0, 0.2}, {0, 0, 0}, 0.008, 2500);
+  const std::string why = Simulation(c, p).problem();
+  EXPECT_NE(why.find("particle 4 has left the column"), std::string::npos) << why;
+  EXPECT_NE(why.find("liquid.superficial_velocity_m_s"), std::string::npos) << why;
+}
+
 }  // namespace lfb

@@ -67,23 +67,31 @@ ParticleKernelVoidage::ParticleKernelVoidage(const Column& column, double sigma_
   table_.assign(static_cast<std::size_t>(table_nr_ + 1) * (table_nz_ + 1), 0.0);
   const double cut = kTruncation * sigma_m_, R = column.radius_m();
   const double step = 2.0 * cut / kQuadrature;
+  // The quadrature points within the truncation sphere and their weights, once for every node.
+  struct Point {
+    double dx, dy, dz, w;
+  };
+  std::vector<Point> points;
+  double total = 0.0;
+  for (int ix = 0; ix < kQuadrature; ++ix)
+    for (int iy = 0; iy < kQuadrature; ++iy)
+      for (int iz = 0; iz < kQuadrature; ++iz) {
+        const double dx = -cut + (ix + 0.5) * step, dy = -cut + (iy + 0.5) * step,
+                     dz = -cut + (iz + 0.5) * step;
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 > cut * cut) continue;
+        points.push_back({dx, dy, dz, std::exp(-0.5 * d2 / (sigma_m_ * sigma_m_))});
+        total += points.back().w;
+      }
   for (int a = 0; a <= table_nr_; ++a) {
     const double r = R * a / table_nr_;
     for (int b = 0; b <= table_nz_; ++b) {
       const double zeta = cut * b / table_nz_;
-      double inside = 0.0, total = 0.0;
-      for (int ix = 0; ix < kQuadrature; ++ix)
-        for (int iy = 0; iy < kQuadrature; ++iy)
-          for (int iz = 0; iz < kQuadrature; ++iz) {
-            const double dx = -cut + (ix + 0.5) * step, dy = -cut + (iy + 0.5) * step,
-                         dz = -cut + (iz + 0.5) * step;
-            const double d2 = dx * dx + dy * dy + dz * dz;
-            if (d2 > cut * cut) continue;
-            const double w = std::exp(-0.5 * d2 / (sigma_m_ * sigma_m_));
-            total += w;
-            const double x = r + dx, y = dy, z = zeta + dz;
-            if (x * x + y * y <= R * R && z >= 0.0) inside += w;
-          }
+      double inside = 0.0;
+      for (const Point& q : points) {
+        const double x = r + q.dx, y = q.dy, z = zeta + q.dz;
+        if (x * x + y * y <= R * R && z >= 0.0) inside += q.w;
+      }
       table_[static_cast<std::size_t>(a) * (table_nz_ + 1) + b] = inside / total;
     }
   }

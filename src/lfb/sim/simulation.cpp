@@ -232,7 +232,7 @@ std::string Simulation::problem(double max_overlap_share) const {
       return at + std::to_string(p_.id[i]) +
              " has left the column (at r = " + std::to_string(std::hypot(p_.x[i], p_.y[i])) +
              " m, z = " + std::to_string(p_.z[i]) + " m)" + step_hint +
-             ", or the superficial velocity too high for the lid";
+             ", or the superficial velocity (liquid.superficial_velocity_m_s) too high for the lid";
     const double lid_overlap = p_.z[i] + r - H;
     const double worst_wall = std::max({loads_.side_overlap_m[i], r - p_.z[i], lid_overlap});
     if (worst_wall > max_overlap_share * 2.0 * r)
