@@ -8,8 +8,9 @@ source "$(dirname "$0")/helpers.sh"
 lfb=$1
 work=$2
 rm -rf "$work" && mkdir -p "$work"
-# The paper's case shortened to 1 s, a checkpoint every 0.04 s.
-opts=(--set time.duration_s=1.0 --set output.checkpoint_interval_s=0.04 --set output.collisions=true
+# The paper's case shortened to 2 s, a checkpoint every 0.05 s (long enough that five kills, each
+# after a random 0-0.4 s more, come before the end even in a fast build).
+opts=(--set time.duration_s=2.0 --set output.checkpoint_interval_s=0.05 --set output.collisions=true
       --quiet)
 "$lfb" run --out "$work/ref" "${opts[@]}"
 
