@@ -5,3 +5,6 @@ target_compile_definitions(bench_step PRIVATE LFB_SOURCE_DIR="${CMAKE_SOURCE_DIR
 add_executable(peer_ke peer_ke.cpp)
 target_link_libraries(peer_ke PRIVATE lfb)
 target_compile_definitions(peer_ke PRIVATE LFB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(relax_bed beds/relax_bed.cpp)
+target_link_libraries(relax_bed PRIVATE lfb)
+target_compile_definitions(relax_bed PRIVATE LFB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

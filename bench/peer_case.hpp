@@ -13,8 +13,10 @@
 
 namespace lfb::bench {
 
-/// Column diameter of peer-bench for N particles [m].
+/// Column diameter of peer-bench for N particles [m]. The 1e6 bed is tiled from the 200k one
+/// (bench/beds/tile_bed.py), whose seams need a 1% wider column for the same bed height.
 inline double peer_column_diameter_m(long n) {
+  if (n == 1000000) return 2.850;
   return std::round(40.0 * std::sqrt(static_cast<double>(n) / 201.0)) * 1e-3;
 }
 
