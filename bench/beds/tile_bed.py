@@ -10,13 +10,11 @@ from the wall's layering) is repeated on a square lattice of period L over the w
     more than MAX_SEAM_OVERLAP of a diameter (within a tile the settled bed's own contacts stay,
     up to 11% of d at the floor: dropping them would unload the bed),
 and then drops the highest particles until N remain. Velocities are copied with the positions.
-Ids are renumbered 1..N. The cut at the new wall leaves the outer ring's contacts unbalanced, so
-relax_bed (bench/beds/relax_bed.cpp) then quenches the bed: 12 times 300 steps from rest (the
-edge settles onto the wall), and 300 more keeping the velocities. The bed used for the 1e6
-numbers (KE 1.5e-2 J after that; the settled 200k bed has 8.8e-5 J):
-
-The seams cost about 2% of the packing, so 1e6 need D = 2.850 m instead of 2.821
-(bench/peer_case.hpp knows it):
+Ids are renumbered 1..N. The seams cost about 2% of the packing, so 1e6 need D = 2.850 m instead
+of 2.821 (bench/peer_case.hpp knows it). The cut at the new wall leaves the outer ring's contacts
+unbalanced, so relax_bed (bench/beds/relax_bed.cpp) then quenches the bed: 300 steps, 12 times
+over, each time stopping every particle, then 300 more steps that keep their velocities. The bed
+of the 1e6 numbers was made so (it ends with KE = 1.5e-2 J; the settled 200k bed has 8.8e-5 J):
 
   python3 bench/beds/tile_bed.py ../peer-bench/data/bed_200000.data 1000000 tiled_1000000.data 2.850
   build/release/bench/relax_bed tiled_1000000.data 1000000 bed_1000000.data 12 300   # ~6 min
