@@ -8,3 +8,11 @@ target_compile_definitions(peer_ke PRIVATE LFB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_executable(relax_bed beds/relax_bed.cpp)
 target_link_libraries(relax_bed PRIVATE lfb)
 target_compile_definitions(relax_bed PRIVATE LFB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+if(LFB_TESTS)
+  add_test(NAME bench.peer_kinetic_energy
+           COMMAND ${CMAKE_COMMAND} -DPEER_KE=$<TARGET_FILE:peer_ke>
+                   -DBED_DIR=${CMAKE_SOURCE_DIR}/../shared/peer-bench/data
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/test_peer_ke.cmake)
+  set_tests_properties(bench.peer_kinetic_energy PROPERTIES SKIP_REGULAR_EXPRESSION "skipped" TIMEOUT 300)
+endif()
