@@ -159,7 +159,7 @@ std::string particles_vtp(const Particles& p, double time_s, std::span<const dou
 
   const std::vector<std::uint32_t> order = p.order_by_id();  // row k holds slot order[k]
   const bool extra = !extra_name.empty();
-  AppendedArrays blocks(std::size_t{8 * 9} + n * 8 * (extra ? 13U : 12U));
+  AppendedArrays blocks(std::size_t{8} * 9 + n * 8 * (extra ? 13U : 12U));
   const auto slot = [&](std::size_t k) { return order[k]; };
 
   const std::string id = blocks.add<std::int64_t>(
