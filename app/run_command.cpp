@@ -390,18 +390,19 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
     std::fprintf(stderr, "lfb: error: %s\n", e.what());
     // What finished stays usable: the samples up to the last good one (when they can still be
     // written) and the last checkpoint, which the failure never overwrote.
-    if (started) {
-      try {
+    bool wrote_series = false;
+    try {
+      if (started) {
         write_file_atomically(out / "timeseries.csv", record.series);
-      } catch (const std::exception&) {
-        // the disk that failed the run may refuse this too; the checkpoint still holds it
+        wrote_series = true;
       }
+      if (const auto kept = checkpoints(out); !kept.empty())
+        std::fprintf(stderr, "lfb: the last checkpoint is kept: %s%s\n",
+                     kept.front().string().c_str(),
+                     wrote_series ? " (and timeseries.csv up to the failure)" : "");
+    } catch (const std::exception&) {
+      // the disk that failed the run may refuse this too; the checkpoint still holds the series
     }
-    std::error_code ec;
-    if (const auto kept = checkpoints(out); !kept.empty())
-      std::fprintf(
-          stderr, "lfb: the last checkpoint is kept: %s%s\n", kept.front().string().c_str(),
-          fs::exists(out / "timeseries.csv", ec) ? " (and timeseries.csv up to the failure)" : "");
     return kExitRunFailed;
   }
   return 0;

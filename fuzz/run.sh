@@ -11,7 +11,7 @@ seconds=${2:-30}
 src=$(cd "$(dirname "$0")/.." && pwd)
 work=$bin/fuzz_work
 mkdir -p "$work" "$bin/findings"
-export TMPDIR=$work/tmp  # the targets' scratch files
+export TMPDIR=$work/tmp.$$  # the targets' scratch files (one folder per run of this script)
 rm -rf "$TMPDIR" && mkdir -p "$TMPDIR"
 
 # The dictionary: every documented key and section, and the words the values take.
