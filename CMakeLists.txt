@@ -50,7 +50,7 @@ endif()
 if(LFB_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "LFB_FUZZ needs clang (apt-get install clang libclang-rt-dev) and "
-                        "CMAKE_CXX_COMPILER=clang++; the preset `ci-clang` sets both")
+                        "CMAKE_CXX_COMPILER=clang++; the presets `clang-asan` and `ci-clang-asan` set both")
   endif()
   # Coverage for libFuzzer in everything the fuzz targets reach; only they link its main().
   target_compile_options(lfb_flags INTERFACE -fsanitize=fuzzer-no-link)
