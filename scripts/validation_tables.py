@@ -1,0 +1,408 @@
+#!/usr/bin/env python3
+"""The tables of docs/validation.md, from the sweeps that scripts/validate_paper.sh ran.
+
+    python3 scripts/validation_tables.py OUT > tables.md
+
+OUT holds paper/ (the paper's sweep, the default model), paper_literal/, voidage/NAME/ and
+sensitivity/NAME/, each a finished `lfb sweep` directory (sweep.csv, runs.csv, point_NN/seed_S/).
+Only the Python standard library; the homogeneous force balance comes from `lfb check` (LFB, else
+build/release/lfb).
+"""
+import csv
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+LFB = os.environ.get("LFB", os.path.join(ROOT, "build", "release", "lfb"))
+U = "liquid.superficial_velocity_m_s"
+
+# Richardson-Zaki for the paper's case (physics.md section 7; Eq. 20-21 of the paper).
+V_T, N_RZ, D_P, D_C = 0.54, 2.39, 0.008, 0.04
+
+
+def rz_solid_fraction(u, v_inf=V_T, n=N_RZ):
+    return 1.0 - (u / v_inf) ** (1.0 / n)
+
+
+def rz_wall_solid_fraction(u, d_c=D_C):
+    return rz_solid_fraction(u, V_T * 10.0 ** (-D_P / d_c))
+
+
+def read_sweep(directory):
+    """Rows of sweep.csv as floats (keyed by column), or None when the sweep has not finished."""
+    path = os.path.join(directory, "sweep.csv")
+    if not os.path.exists(path):
+        return None
+    rows = []
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            rows.append({k: num(v) for k, v in r.items()})
+    return rows
+
+
+def num(text):
+    try:
+        return float(text)
+    except ValueError:
+        return float("nan")
+
+
+def run_warnings(directory):
+    """{u: [warning, ...]} over the seeds of each point, from each run's summary.json."""
+    out = {}
+    path = os.path.join(directory, "runs.csv")
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            summary = os.path.join(directory, "point_%02d" % int(r["point"]),
+                                   "seed_" + r["seed"], "summary.json")
+            w = json.load(open(summary)).get("warnings", []) if os.path.exists(summary) else []
+            out.setdefault(float(r[U]), []).extend(
+                "seed %s: %s" % (r["seed"], short_warning(x)) for x in w)
+    return out
+
+
+def short_warning(w):
+    for key, word in (("no steady state", "not steady"), ("empty", "empty cells"),
+                      ("packed block", "packed block"), ("lid", "at the lid"),
+                      ("top", "fills the column")):
+        if key in w:
+            return word
+    return w[:40]
+
+
+def force_balance(u, *sets):
+    """The homogeneous-bed solid fraction of physics.md section 7, as `lfb check` computes it."""
+    args = [LFB, "check", "--set", "%s=%g" % (U, u)]
+    for s in sets:
+        args += ["--set", s]
+    text = subprocess.run(args, capture_output=True, text=True, check=True).stdout
+    m = re.search(r"homogeneous bed\s+solid fraction ([0-9.eE+-]+)", text)
+    return float(m.group(1)) if m else float("nan")
+
+
+def rel(a, b):
+    return 100.0 * (a / b - 1.0)
+
+
+def fmt(x, digits=3):
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "—"
+    if x != 0 and (abs(x) < 1e-2 or abs(x) >= 1e4):
+        return "%.*e" % (digits - 1, x)
+    return "%.*g" % (digits, x)
+
+
+def pm(row, key, digits=3):
+    return "%s ± %s" % (fmt(row[key], digits), fmt(row[key + "_stderr"], 2))
+
+
+def peak(rows, key):
+    """Where key peaks in eps_s: (eps_s, value, interior). A parabola through the largest value
+    and its two neighbours in eps_s when the largest is not at an end of the sweep."""
+    pts = sorted((r["bed.solid_fraction"], r[key]) for r in rows if not math.isnan(r[key]))
+    i = max(range(len(pts)), key=lambda k: pts[k][1])
+    if i == 0 or i == len(pts) - 1:
+        return pts[i][0], pts[i][1], False
+    (x0, y0), (x1, y1), (x2, y2) = pts[i - 1], pts[i], pts[i + 1]
+    den = (x0 - x1) * (x0 - x2) * (x1 - x2)
+    a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / den
+    b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / den
+    if a >= 0:
+        return x1, y1, True
+    xv = -b / (2 * a)
+    c = y1 - a * x1 * x1 - b * x1
+    return xv, a * xv * xv + b * xv + c, True
+
+
+def fit_rz(rows, u_min=0.0):
+    """Least squares of ln u_sf = ln v_inf + n ln eps_L over the points with u_sf >= u_min."""
+    pts = [(math.log(r["bed.liquid_fraction"]), math.log(r[U])) for r in rows if r[U] >= u_min]
+    n = len(pts)
+    mx = sum(p[0] for p in pts) / n
+    my = sum(p[1] for p in pts) / n
+    sxx = sum((p[0] - mx) ** 2 for p in pts)
+    sxy = sum((p[0] - mx) * (p[1] - my) for p in pts)
+    slope = sxy / sxx
+    resid = [p[1] - my - slope * (p[0] - mx) for p in pts]
+    s2 = sum(e * e for e in resid) / max(n - 2, 1)
+    return slope, math.exp(my - slope * mx), math.sqrt(s2 / sxx)
+
+
+def table(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(out) + "\n"
+
+
+def expansion_table(rows, warnings, sets=()):
+    body = []
+    for r in rows:
+        u = r[U]
+        es = r["bed.solid_fraction"]
+        rz, rzw = rz_solid_fraction(u), rz_wall_solid_fraction(u)
+        fb = force_balance(u, *sets)
+        w = warnings.get(u, [])
+        body.append([fmt(u, 2), pm(r, "bed.solid_fraction"), fmt(r["voidage_diagnostics.seen_solid_fraction"]),
+                     fmt(fb), fmt(rz), "%+.1f%%" % rel(es, rz), fmt(rzw), "%+.0f%%" % rel(es, rzw),
+                     "%d/%d" % (r["valid_runs"], r["seeds"]), "; ".join(w) or "none"])
+    return table(["u_sf [m/s]", "eps_s (bed)", "eps_s seen", "force balance", "R-Z (v_t)",
+                  "vs R-Z", "R-Z (wall factor)", "vs R-Z wall", "valid runs", "flags"], body)
+
+
+def fit_lines(rows):
+    lines = []
+    for u_min, what in ((0.0, "all points"), (0.12, "u_sf ≥ 0.12 m/s (fluidized)")):
+        n, v, sn = fit_rz(rows, u_min)
+        lines.append("- fit over %s: n = %.2f ± %.2f, v_∞ = %.3f m/s (Richardson–Zaki: n = 2.39, "
+                     "v_∞ = v_t = 0.540 m/s, or 0.341 m/s with the wall factor)" % (what, n, sn, v))
+    return "\n".join(lines) + "\n"
+
+
+def peaks_table(rows):
+    body = []
+    for key, name in (("granular_temperature_m2_s2", "θ (Eq. 4)"),
+                      ("granular_pressure_pa.direct", "P direct"),
+                      ("granular_pressure_pa.collisional", "P direct, collisional part"),
+                      ("granular_pressure_pa.eq19", "P Eq. 19"),
+                      ("granular_pressure_pa.eq19_mean_speed", "P Eq. 19, mean speed"),
+                      ("models_pa.ding_gidaspow", "Ding–Gidaspow"),
+                      ("models_pa.wang_ge", "Wang–Ge"),
+                      ("models_pa.batchelor", "Batchelor"),
+                      ("wall_collision_frequency_hz", "f_p-w")):
+        x, y, interior = peak(rows, key)
+        body.append([name, fmt(x), fmt(y), "interior" if interior else "at the end of the sweep"])
+    return table(["quantity", "peak at eps_s", "peak value (SI)", "where"], body)
+
+
+def stderr_table(rows):
+    body = []
+    for r in rows:
+        cells = [fmt(r[U], 2)]
+        for key in ("granular_pressure_pa.direct", "granular_temperature_m2_s2",
+                    "wall_collision_frequency_hz", "bed.solid_fraction"):
+            m, s = r[key], r[key + "_stderr"]
+            cells.append("%s (%.1f%%)" % (fmt(m), 100 * s / m) if m else "—")
+        body.append(cells)
+    return table(["u_sf", "P direct [Pa] (rel. stderr)", "θ [m²/s²]", "f_p-w [Hz]", "eps_s"], body)
+
+
+def estimate_table(rows):
+    body = []
+    for r in rows:
+        d = r["granular_pressure_pa.direct"]
+        c = r["granular_pressure_pa.collisional"]
+        e = r["granular_pressure_pa.eq19"]
+        m = r["granular_pressure_pa.eq19_mean_speed"]
+        body.append([fmt(r[U], 2), fmt(r["bed.solid_fraction"]), fmt(d), "%.2f" % (c / d),
+                     "%.2f" % (e / d), "%.2f" % (e / c), "%.2f" % (m / d),
+                     fmt(r["wall_impact_speed_m_s"]), fmt(r["mean_particle_speed_m_s"])])
+    return table(["u_sf", "eps_s", "P direct [Pa]", "collisional / direct", "Eq. 19 / direct",
+                  "Eq. 19 / collisional", "Eq. 19 mean speed / direct", "impact speed [m/s]",
+                  "mean speed [m/s]"], body)
+
+
+def side_by_side(base, other, name_base, name_other):
+    by_u = {r[U]: r for r in other}
+    body = []
+    for r in base:
+        o = by_u.get(r[U])
+        if o is None:
+            continue
+        cells = [fmt(r[U], 2)]
+        for key in ("bed.solid_fraction", "granular_temperature_m2_s2",
+                    "granular_pressure_pa.direct", "granular_pressure_pa.eq19",
+                    "wall_collision_frequency_hz"):
+            cells.append("%s / %s" % (fmt(r[key]), fmt(o[key])))
+        cells.append("%s / %s" % (fmt(r["voidage_diagnostics.empty_slab_share"], 2),
+                                  fmt(o["voidage_diagnostics.empty_slab_share"], 2)))
+        body.append(cells)
+    return ("(each cell: %s / %s)\n\n" % (name_base, name_other) +
+            table(["u_sf", "eps_s", "θ [m²/s²]", "P direct [Pa]", "P Eq. 19 [Pa]", "f_p-w [Hz]",
+                   "empty slab share"], body))
+
+
+def voidage_table(out, base):
+    models = [("paper", "particle kernel σ = 1 d (default)")]
+    vdir = os.path.join(out, "voidage")
+    for name in sorted(os.listdir(vdir)) if os.path.isdir(vdir) else []:
+        models.append((os.path.join("voidage", name), name.replace("_", " ")))
+    us = [r[U] for r in base]
+    body = []
+    for path, name in models:
+        rows = read_sweep(os.path.join(out, path))
+        if rows is None:
+            body.append([name] + ["not run"] * (len(us) + 2))
+            continue
+        by_u = {r[U]: r for r in rows}
+        devs = [rel(by_u[u]["bed.solid_fraction"], rz_solid_fraction(u)) for u in us if u in by_u]
+        flagged = sum(1 for r in rows if r["valid_runs"] < r["seeds"])
+        worst = max(abs(d) for d in devs)
+        worst_fl = max(abs(rel(by_u[u]["bed.solid_fraction"], rz_solid_fraction(u)))
+                       for u in us if u in by_u and u >= 0.12)
+        body.append([name] + ["%+.0f" % d for d in devs] +
+                    ["%.0f%% (%.0f%%)" % (worst, worst_fl), "%d of %d" % (flagged, len(rows))])
+    return table(["model"] + ["%.2f" % u for u in us] +
+                 ["worst (u ≥ 0.12)", "points with a flagged run"], body)
+
+
+def voidage_figure(out, figure_dir):
+    """voidage_models.png: eps_s / eps_s(Richardson-Zaki) against u_sf, a line per model (gnuplot)."""
+    models = [("paper", "particle kernel, σ = 1 d (default)")]
+    vdir = os.path.join(out, "voidage")
+    for name in sorted(os.listdir(vdir)) if os.path.isdir(vdir) else []:
+        models.append((os.path.join("voidage", name), name.replace("_", " ")))
+    os.makedirs(figure_dir, exist_ok=True)
+    dat, plots = [], []
+    for path, name in models:
+        rows = read_sweep(os.path.join(out, path))
+        if rows is None:
+            continue
+        block = ["# %s: u_sf [m/s], eps_s / eps_s(R-Z), its standard error" % name]
+        for r in rows:
+            rz = rz_solid_fraction(r[U])
+            block.append("%g %.6g %.6g" % (r[U], r["bed.solid_fraction"] / rz,
+                                           r["bed.solid_fraction_stderr"] / rz))
+        dat.append("\n".join(block))
+        plots.append('"voidage_models.dat" index %d using 1:2:3 with yerrorlines pt 7 lw 1.5 '
+                     'title "%s"' % (len(plots), name))
+    open(os.path.join(figure_dir, "voidage_models.dat"), "w").write("\n\n\n".join(dat) + "\n")
+    gp = """# voidage_models.gp: written by scripts/validation_tables.py; run it here: gnuplot voidage_models.gp
+set encoding utf8
+set terminal pngcairo size 1000,650 enhanced font "Sans,13" background rgb "white"
+set output "voidage_models.png"
+set grid lc rgb "#d0d0d0"
+set key box opaque bottom left samplen 2
+set title "Bed solid fraction against Richardson-Zaki (v_∞ = v_t, n = 2.39), by voidage model"
+set xlabel "liquid superficial velocity u_{sf} [m/s]"
+set ylabel "ε_s / ε_s(Richardson-Zaki) [-]"
+set xrange [0.07:0.33]
+set object 1 rect from graph 0, first 0.95 to graph 1, first 1.05 fc rgb "#e8f4e8" fs solid 1.0 noborder behind
+plot %s, 1 with lines lc rgb "black" dt 2 notitle
+set output
+""" % ", \\\n     ".join(plots)
+    open(os.path.join(figure_dir, "voidage_models.gp"), "w").write(gp)
+    try:
+        subprocess.run(["gnuplot", "voidage_models.gp"], cwd=figure_dir, check=True)
+    except (OSError, subprocess.CalledProcessError) as e:
+        print("validation_tables.py: voidage_models.png not drawn: %s" % e, file=sys.stderr)
+
+
+def sensitivity_table(out, base):
+    sdir = os.path.join(out, "sensitivity")
+    by_u = {r[U]: r for r in base}
+    text = ""
+    for name in sorted(os.listdir(sdir)) if os.path.isdir(sdir) else []:
+        rows = read_sweep(os.path.join(sdir, name))
+        if rows is None:
+            text += "**%s**: not run\n\n" % name
+            continue
+        body = []
+        for r in rows:
+            b = by_u.get(r[U])
+            cells = [fmt(r[U], 2)]
+            for key in ("bed.solid_fraction", "granular_temperature_m2_s2",
+                        "granular_pressure_pa.direct", "granular_pressure_pa.eq19",
+                        "wall_collision_frequency_hz"):
+                cells.append("%s (%+.0f%%)" % (fmt(r[key]), rel(r[key], b[key]))
+                             if b and b[key] else fmt(r[key]))
+            cells.append("%d/%d" % (r["valid_runs"], r["seeds"]))
+            body.append(cells)
+        text += "**%s** (in brackets: against the default sweep at the same u_sf)\n\n" % name
+        text += table(["u_sf", "eps_s", "θ [m²/s²]", "P direct [Pa]", "P Eq. 19 [Pa]",
+                       "f_p-w [Hz]", "valid"], body) + "\n"
+    return text
+
+
+def runs_of(directory):
+    """(row of runs.csv, summary.json, profiles.csv rows) for each run of a sweep."""
+    with open(os.path.join(directory, "runs.csv")) as f:
+        for r in csv.DictReader(f):
+            run = os.path.join(directory, "point_%02d" % int(r["point"]), "seed_" + r["seed"])
+            summary = json.load(open(os.path.join(run, "summary.json")))
+            with open(os.path.join(run, "profiles.csv")) as g:
+                yield r, summary, [{k: num(v) for k, v in x.items()} for x in csv.DictReader(g)]
+
+
+def below_bed(summary, profile, share=1.0):
+    """The cells that lie wholly below share x the bed height h_e."""
+    h_e = summary["bed"]["height_m"]["mean"]
+    dz = profile[1]["z_m"] - profile[0]["z_m"]
+    return [c for c in profile if c["z_m"] + 0.5 * dz <= share * h_e]
+
+
+def empty_cells_table(directory):
+    """Per point: the largest share of the time any cell below h_e was empty, over the seeds."""
+    rows = []
+    for level, what in ((1.0, "below h_e"), (0.8, "below 0.8 h_e (the bed's interior)")):
+        worst = {}
+        for r, summary, profile in runs_of(directory):
+            u = float(r[U])
+            cells = below_bed(summary, profile, level)
+            share = max((c["empty_time_share"] for c in cells), default=0.0)
+            worst[u] = max(worst.get(u, 0.0), share)
+        rows.append(["largest share of the time a cell %s was empty" % what] +
+                    ["%.1f%%" % (100 * worst[u]) for u in sorted(worst)])
+    return table(["u_sf [m/s], 3 seeds"] + ["%.2f" % u for u in sorted(worst)], rows)
+
+
+def layering_table(directory):
+    body = []
+    for r, summary, profile in runs_of(directory):
+        inner = below_bed(summary, profile, 0.8)
+        body.append([r["liquid.voidage"].strip('"'), r["seed"], r["valid"],
+                     fmt(num(r["bed.solid_fraction"])),
+                     "%.0f%%" % (100 * max((c["empty_time_share"] for c in inner), default=0.0)),
+                     " ".join("%.2f" % c["solid_fraction"] for c in profile[:16]),
+                     "; ".join(short_warning(w) for w in summary["warnings"]) or "none"])
+    return table(["voidage", "seed", "valid", "eps_s", "most empty cell below 0.8 h_e",
+                  "eps_s of the cells from the bottom, 12 mm each", "flags"], body)
+
+
+def main():
+    out = sys.argv[1] if len(sys.argv) > 1 else "runs/validation"
+    base = read_sweep(os.path.join(out, "paper"))
+    if base is None:
+        sys.exit("validation_tables.py: %s/paper/sweep.csv missing: run scripts/validate_paper.sh" % out)
+    print("<!-- made by scripts/validation_tables.py %s -->\n" % out)
+    print("### Bed expansion against Richardson–Zaki (default model)\n")
+    print("<!-- expansion-table: default -->")  # tests/app/test_paper_trends.sh reads this table
+    print(expansion_table(base, run_warnings(os.path.join(out, "paper"))))
+    print(fit_lines(base))
+    print("### Peaks (default model)\n")
+    print(peaks_table(base))
+    print("### Standard errors (seed spread included)\n")
+    print(stderr_table(base))
+    print("### Empty cells inside the bed (default model)\n")
+    print(empty_cells_table(os.path.join(out, "paper")))
+    if os.path.exists(os.path.join(out, "layering", "sweep.csv")):
+        print("### Layering: the paper's literal liquid model at u_sf = 0.24 m/s\n")
+        print(layering_table(os.path.join(out, "layering")))
+    print("### Eq. 19 against the exact wall force\n")
+    print(estimate_table(base))
+    print("### Voidage models: bed eps_s against Richardson–Zaki (v_t) [%] at each u_sf [m/s]\n")
+    print(voidage_table(out, base))
+    voidage_figure(out, os.path.join(out, "figures"))
+    print("![ε_s against Richardson–Zaki by voidage model](validation/voidage_models.png)\n")
+    own = read_sweep(os.path.join(out, "voidage", "own_cell"))
+    if own is not None:
+        print("### Own cell against the default\n")
+        print(side_by_side(base, own, "default", "own cell"))
+        print(expansion_table(own, run_warnings(os.path.join(out, "voidage", "own_cell"))))
+    lit = read_sweep(os.path.join(out, "paper_literal"))
+    if lit is not None:
+        print("### paper_literal formulation\n")
+        print(expansion_table(lit, run_warnings(os.path.join(out, "paper_literal")),
+                              ("liquid.formulation=paper_literal",)))
+        print(fit_lines(lit))
+        print(peaks_table(lit))
+        print(side_by_side(base, lit, "consistent", "paper_literal"))
+    print("### Sensitivity\n")
+    print(sensitivity_table(out, base))
+
+
+if __name__ == "__main__":
+    main()
