@@ -22,7 +22,7 @@ run_sweep() {  # FILE NAME
     "$lfb" sweep "$1" --out "$dir" -j "$jobs"
     echo "$2 $((SECONDS - t0))" >>"$out/wall_times.txt"
   fi
-  "$lfb" plot "$dir" >/dev/null
+  "$lfb" plot "$dir" >/dev/null || echo "== $2: lfb plot failed (the sweep itself is kept)"
 }
 cd "$root"
 run_sweep cases/paper/sweep.toml paper

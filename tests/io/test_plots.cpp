@@ -148,6 +148,26 @@ TEST(Plots, SweepGivesThePapersFigures) {
   EXPECT_NE(fig3.find("index 1"), std::string::npos);
 }
 
+// A sweep over a key of text values (lfb sweep writes each as its TOML text, CSV-quoted): the
+// figures are drawn against eps_s as ever, the points listed by their index, Fig. 3 at the base
+// case's u_sf with a warning. It once stopped with "is not a number".
+TEST(Plots, SweepOverTextValuesIsPlotted) {
+  const fs::path dir = fabricate_sweep("sweep_text");
+  std::string csv = slurp(dir / "sweep.csv");
+  csv.replace(csv.find("liquid.superficial_velocity_m_s"),
+              std::string("liquid.superficial_velocity_m_s").size(), "liquid.voidage");
+  for (const char* u : {"0.080000", "0.160000", "0.240000", "0.320000"})
+    csv.replace(csv.find(std::string(",") + u + ","), std::string(u).size() + 2,
+                ",\"\"\"own_cell\"\"\",");
+  write_file_atomically(dir / "sweep.csv", csv);
+  // The data are written before gnuplot is looked for.
+  EXPECT_THROW(plot_directory(dir, PlotOptions{"/nonexistent/gnuplot"}), GnuplotError);
+  const std::string fig3 = slurp(dir / "figures" / "fig3_bed_expansion.dat");
+  EXPECT_NE(fig3.find("swept key liquid.voidage (text values: the point index)"), std::string::npos)
+      << fig3.substr(0, 1200);
+  EXPECT_TRUE(fs::exists(dir / "figures" / "fig5_collision_frequency.dat"));
+}
+
 TEST(Plots, UncalibratedCaseTakesDallaValleTerminalVelocity) {
   const fs::path dir = fabricate_sweep("sweep_uncalibrated");
   Case c;

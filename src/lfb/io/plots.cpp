@@ -442,6 +442,17 @@ PlotReport plot_sweep(const fs::path& dir, const PlotOptions& options) {
     for (std::size_t i = 0; i < eps_l.size(); ++i)
       eps_l[i] = 1.0 - eps_s[i], eps_l_err[i] = eps_s_err[i];
 
+  // A key of text values (a sweep over liquid.voidage, say) has no numbers to list: its points
+  // are listed by their index.
+  std::string swept_label = "swept key " + swept_key;
+  std::vector<double> swept_values;
+  try {
+    swept_values = t.numbers(swept_key);
+  } catch (const InputError&) {
+    swept_values = t.numbers("point");
+    swept_label += " (text values: the point index)";
+  }
+
   const std::string usf_key = "liquid.superficial_velocity_m_s";
   std::vector<double> usf = t.numbers(usf_key);
   if (!t.has(usf_key)) {
@@ -478,7 +489,7 @@ PlotReport plot_sweep(const fs::path& dir, const PlotOptions& options) {
     const int x = points.add("liquid fraction eps_L = bed.liquid_fraction [-]", eps_l);
     const int xe = points.add_error("its standard error", eps_l, eps_l_err);
     const int y = points.add("superficial velocity u_sf = " + usf_key + " [m/s]", usf);
-    points.add("swept key " + swept_key, t.numbers(swept_key));
+    points.add(swept_label, swept_values);
     points.add("seeds", t.numbers("seeds"));
     points.add("valid_runs", t.numbers("valid_runs"));
     points.sort_by(x);
