@@ -8,6 +8,9 @@
 #   - at each point the deviation of eps_s from Richardson-Zaki (v_inf = v_t = 0.54 m/s, n = 2.39)
 #     is no worse than docs/validation.md reports for the full sweep at that u_sf, plus an allowance
 #     for the short run's statistical error (ALLOW percentage points plus 2 standard errors).
+# And the cell artefact (physics.md section 9): the paper's literal liquid model (own-cell voidage,
+# fluctuations redrawn every interval) at u_sf = 0.24 m/s layers the bed, and the run says so
+# (the empty-cell flag), where the default at the same u_sf raises none (the sweep above).
 # usage: test_paper_trends.sh LFB SOURCE_DIR WORK_DIR
 set -euo pipefail
 lfb=$1 src=$2 work=$3
@@ -58,3 +61,12 @@ awk -v allow="$ALLOW" '
     if (!bad) print "all trends hold"
     exit bad
   }' "$work/full_deviation.txt" "$work/sweep/sweep.csv"
+
+"$lfb" run --out "$work/layering" --quiet --set liquid.superficial_velocity_m_s=0.24 \
+  --set liquid.voidage=own_cell --set liquid.fluctuations=redraw --set time.duration_s=10 --set seed=3
+if grep -q "cells below h_e are empty" "$work/layering/summary.json"; then
+  echo "the paper's own-cell voidage layers the bed at 0.24 m/s: flagged"
+else
+  echo "FAIL: the own-cell voidage with redrawn fluctuations at 0.24 m/s raised no empty-cell flag"
+  exit 1
+fi
