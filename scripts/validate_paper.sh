@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Runs every sweep of cases/paper/ (the paper's sweep, the voidage models, paper_literal and the
-# sensitivity sweeps) into OUT/, draws the paper's figures of each with `lfb plot`, and writes the
-# tables of docs/validation.md (OUT/validation_tables.md, scripts/validation_tables.py).
+# Runs every sweep of cases/paper/ (the paper's sweep, the voidage models, paper_literal, the
+# layering case and the sensitivity sweeps) into OUT/, draws the paper's figures of each with
+# `lfb plot`, and writes the tables of docs/validation.md (OUT/validation_tables.md, made by
+# scripts/validation_tables.py).
 # A sweep that has finished (its sweep.csv exists) is not run again; an interrupted one resumes.
 #   scripts/validate_paper.sh [OUT=runs/validation] [JOBS=2]
-# On this 2-core machine it takes about 1.5 hours with -j 2 (docs/validation.md gives the times).
+# On this 2-core machine it took 1 h 43 min with -j 2 (21 min of it the paper's sweep; each
+# sweep's time goes to OUT/wall_times.txt).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-runs/validation}

@@ -386,7 +386,6 @@ def main():
     print("### Voidage models: bed eps_s against Richardson–Zaki (v_t) [%] at each u_sf [m/s]\n")
     print(voidage_table(out, base))
     voidage_figure(out, os.path.join(out, "figures"))
-    print("![ε_s against Richardson–Zaki by voidage model](validation/voidage_models.png)\n")
     own = read_sweep(os.path.join(out, "voidage", "own_cell"))
     if own is not None:
         print("### Own cell against the default\n")
