@@ -74,12 +74,12 @@ set_tests_properties(app.disk PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 add_test(NAME app.edges COMMAND ${CMAKE_COMMAND} -DLFB=$<TARGET_FILE:lfb_app>
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/edges_work -P ${CMAKE_CURRENT_SOURCE_DIR}/app/test_edges.cmake)
 set_tests_properties(app.edges PROPERTIES LABELS long TIMEOUT 900)
-# Minutes under the sanitizers: labelled long.
 # A short version of the paper's sweep: the trends the paper reports, and the deviation from
 # Richardson-Zaki no worse than docs/validation.md reports for the full sweep (issue 6).
 add_test(NAME app.paper_trends COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_paper_trends.sh
          $<TARGET_FILE:lfb_app> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paper_trends_work)
 set_tests_properties(app.paper_trends PROPERTIES LABELS long TIMEOUT 900)
+# Minutes under the sanitizers: labelled long.
 add_test(NAME app.million COMMAND ${CMAKE_COMMAND} -DLFB=$<TARGET_FILE:lfb_app>
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/million_work -P ${CMAKE_CURRENT_SOURCE_DIR}/app/test_million.cmake)
 set_tests_properties(app.million PROPERTIES LABELS long TIMEOUT 900)
