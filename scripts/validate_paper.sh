@@ -5,7 +5,7 @@
 # scripts/validation_tables.py).
 # A sweep that has finished (its sweep.csv exists) is not run again; an interrupted one resumes.
 #   scripts/validate_paper.sh [OUT=runs/validation] [JOBS=2]
-# On this 2-core machine it took 1 h 43 min with -j 2 (21 min of it the paper's sweep; each
+# On this 2-core machine it took 1 h 44 min with -j 2 (21 min of it the paper's sweep; each
 # sweep's time goes to OUT/wall_times.txt).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
