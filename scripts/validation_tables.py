@@ -55,14 +55,9 @@ def num(text):
 def run_warnings(directory):
     """{u: [warning, ...]} over the seeds of each point, from each run's summary.json."""
     out = {}
-    path = os.path.join(directory, "runs.csv")
-    with open(path) as f:
-        for r in csv.DictReader(f):
-            summary = os.path.join(directory, "point_%02d" % int(r["point"]),
-                                   "seed_" + r["seed"], "summary.json")
-            w = json.load(open(summary)).get("warnings", []) if os.path.exists(summary) else []
-            out.setdefault(float(r[U]), []).extend(
-                "seed %s: %s" % (r["seed"], short_warning(x)) for x in w)
+    for r, summary, _ in runs_of(directory):
+        out.setdefault(float(r[U]), []).extend(
+            "seed %s: %s" % (r["seed"], short_warning(x)) for x in summary.get("warnings", []))
     return out
 
 
@@ -226,11 +221,17 @@ def side_by_side(base, other, name_base, name_other):
                    "empty slab share"], body))
 
 
-def voidage_table(out, base):
-    models = [("paper", "particle kernel σ = 1 d (default)")]
+def voidage_models(out, default_label):
+    """(sweep folder under OUT, label) of the default sweep and of each sweep in OUT/voidage/."""
+    models = [("paper", default_label)]
     vdir = os.path.join(out, "voidage")
     for name in sorted(os.listdir(vdir)) if os.path.isdir(vdir) else []:
         models.append((os.path.join("voidage", name), name.replace("_", " ")))
+    return models
+
+
+def voidage_table(out, base):
+    models = voidage_models(out, "particle kernel σ = 1 d (default)")
     us = [r[U] for r in base]
     body = []
     for path, name in models:
@@ -252,10 +253,7 @@ def voidage_table(out, base):
 
 def voidage_figure(out, figure_dir):
     """voidage_models.png: eps_s / eps_s(Richardson-Zaki) against u_sf, a line per model (gnuplot)."""
-    models = [("paper", "particle kernel, σ = 1 d (default)")]
-    vdir = os.path.join(out, "voidage")
-    for name in sorted(os.listdir(vdir)) if os.path.isdir(vdir) else []:
-        models.append((os.path.join("voidage", name), name.replace("_", " ")))
+    models = voidage_models(out, "particle kernel, σ = 1 d (default)")
     os.makedirs(figure_dir, exist_ok=True)
     dat, plots = [], []
     for path, name in models:
