@@ -4,8 +4,10 @@
 // count). Written once; the normal and tangential laws are template parameters, so the loop has no
 // virtual call and NoFriction compiles the tangential part away.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 #include "lfb/contact/contact_history.hpp"
 #include "lfb/contact/neighbor_list.hpp"
@@ -64,6 +66,84 @@ inline void remember_impact(const Normal& law, double& damping, double approach,
 }
 }  // namespace detail
 
+/// List entries the batched pair loop handles at once: its buffers (about 24 KB) stay in L1.
+inline constexpr std::size_t kPairBatch = 256;
+
+/// Σ_j F_ij of the particles [i0, i1) for a frictionless law that keeps no memory, written to
+/// sum_x/y/z[i − i0]. Three passes over at most kPairBatch list entries at a time: (1) copy each
+/// partner's position and velocity relative to the particle into contiguous buffers, the only
+/// scattered reads, issued together so that their cache misses overlap; (2) every entry's force in
+/// one loop without branches, which the compiler vectorizes (the square root and the division, the
+/// cost of a contact, 8 lanes at a time); (3) each particle's entries summed in list order, so the
+/// result does not depend on the batch or the thread. Non-touching entries give exactly 0.
+template <bool kUniform, class Normal>
+inline void pair_forces_batched(const Particles& p, const std::uint32_t* off,
+                                const std::uint32_t* nb, const Normal& law,
+                                const typename Normal::Pair& uniform_pair, std::size_t i0,
+                                std::size_t i1, double* sum_x, double* sum_y, double* sum_z) {
+  const double *x = p.x.data(), *y = p.y.data(), *z = p.z.data();
+  const double *vx = p.vx.data(), *vy = p.vy.data(), *vz = p.vz.data();
+  const double *rad = p.radius.data(), *inv_m = p.inv_mass.data();
+  alignas(64) double dx[kPairBatch], dy[kPairBatch], dz[kPairBatch];
+  alignas(64) double dvx[kPairBatch], dvy[kPairBatch], dvz[kPairBatch];
+  alignas(64) double fx[kPairBatch], fy[kPairBatch], fz[kPairBatch];
+  alignas(64) double reach[kPairBatch];  // r_i + r_j (unequal spheres)
+  typename Normal::Pair pairs[kUniform ? 1 : kPairBatch];
+  const double reach0 = 2.0 * rad[i0];
+  for (std::size_t i = i0; i < i1; ++i)
+    sum_x[i - i0] = sum_y[i - i0] = sum_z[i - i0] = 0.0;
+  std::size_t first = i0;  // first particle with entries in the batch
+  for (std::uint32_t e0 = off[i0]; e0 < off[i1]; e0 += kPairBatch) {
+    const std::uint32_t e1 = std::min<std::uint32_t>(off[i1], e0 + kPairBatch);
+    // (1) gather
+    for (std::size_t i = first; i < i1 && off[i] < e1; ++i) {
+      const double xi = x[i], yi = y[i], zi = z[i], vxi = vx[i], vyi = vy[i], vzi = vz[i];
+      for (std::uint32_t e = std::max(off[i], e0); e < std::min(off[i + 1], e1); ++e) {
+        const std::uint32_t j = nb[e], k = e - e0;
+        dx[k] = x[j] - xi;
+        dy[k] = y[j] - yi;
+        dz[k] = z[j] - zi;
+        dvx[k] = vxi - vx[j];
+        dvy[k] = vyi - vy[j];
+        dvz[k] = vzi - vz[j];
+        if constexpr (!kUniform) {
+          reach[k] = rad[i] + rad[j];
+          pairs[k] = law.pair(1.0 / (inv_m[i] + inv_m[j]), rad[i] * rad[j] / reach[k]);
+        }
+      }
+    }
+    // (2) forces; n points from i to j and the force on i is −F_n n.
+    const std::uint32_t m = e1 - e0;
+    for (std::uint32_t k = 0; k < m; ++k) {
+      const double r2 = dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k];
+      const double rs = kUniform ? reach0 : reach[k];
+      const double dist = std::sqrt(r2);
+      const double inv_d = 1.0 / dist;
+      const double nx = dx[k] * inv_d, ny = dy[k] * inv_d, nz = dz[k] * inv_d;
+      const double approach = dvx[k] * nx + dvy[k] * ny + dvz[k] * nz;
+      const double fn = law.force(rs - dist, approach, kUniform ? uniform_pair : pairs[k]);
+      const double touching_fn = r2 < rs * rs ? fn : 0.0;
+      fx[k] = touching_fn * nx;
+      fy[k] = touching_fn * ny;
+      fz[k] = touching_fn * nz;
+    }
+    // (3) sums, in list order
+    for (; first < i1 && off[first] < e1; ++first) {
+      const std::size_t s = first - i0;
+      double sx = sum_x[s], sy = sum_y[s], sz = sum_z[s];
+      for (std::uint32_t e = std::max(off[first], e0); e < std::min(off[first + 1], e1); ++e) {
+        sx -= fx[e - e0];
+        sy -= fy[e - e0];
+        sz -= fz[e - e0];
+      }
+      sum_x[s] = sx;
+      sum_y[s] = sy;
+      sum_z[s] = sz;
+      if (off[first + 1] > e1) break;  // its entries go on in the next batch
+    }
+  }
+}
+
 /// Computes p.f (and p.t when friction is on) at the current positions and velocities, and the
 /// wall loads. body_acceleration: the acceleration of every particle by body forces [m/s²].
 /// equal_spheres: every particle has one mass and one radius (Particles::equal_spheres()).
@@ -85,18 +165,22 @@ void compute_contact_forces(Particles& p, const NeighborList& nl, const Column& 
   const typename Normal::Pair uniform_pair =
       n > 0 ? pp.pair(0.5 * p.mass[0], 0.5 * rad[0]) : typename Normal::Pair{};
 
-  parallel_for(n, [&](std::size_t i) {
+  // The frictionless law without memory (the paper's case) sums its pairs in a batched loop.
+  constexpr bool kBatched = !Tangential::enabled && !Normal::remembers_impact;
+  // Everything but the batched pair sum: body force, the scalar pair loops, the walls.
+  auto particle_forces = [&](std::size_t i, const Vec3& pair_sum) {
     const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i], inv_mi = inv_m[i];
     const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
     const double mi = p.mass[i];
-    double fx = mi * body_acceleration.x, fy = mi * body_acceleration.y,
-           fz = mi * body_acceleration.z;
+    double fx = mi * body_acceleration.x + pair_sum.x, fy = mi * body_acceleration.y + pair_sum.y,
+           fz = mi * body_acceleration.z + pair_sum.z;
     Vec3 torque{};
 
     // Particle-particle contacts. n points from i to j; the force on i is −F_n n.
-    if constexpr (!Tangential::enabled) {
-      // Frictionless: a plain scalar loop. (Vectorizing across a list of 7-9 partners loses to
-      // its own remainder and gathers: measured slower on the settled beds.)
+    if constexpr (kBatched) {
+      // in pair_sum
+    } else if constexpr (!Tangential::enabled) {
+      // Frictionless with a damping per contact (wet restitution): a plain scalar loop.
       for (std::uint32_t e = off[i]; e < off[i + 1]; ++e) {
         const std::uint32_t j = nb[e];
         const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
@@ -104,7 +188,7 @@ void compute_contact_forces(Particles& p, const NeighborList& nl, const Column& 
         const double rj = rad[j];
         const double rs = ri + rj;
         if (r2 >= rs * rs) {
-          if constexpr (Normal::remembers_impact) history.pair_damping[e] = Normal::kNoImpact;
+          history.pair_damping[e] = Normal::kNoImpact;
           continue;
         }
         const double dist = std::sqrt(r2);
@@ -113,8 +197,7 @@ void compute_contact_forces(Particles& p, const NeighborList& nl, const Column& 
         const double approach = (vxi - vx[j]) * nx + (vyi - vy[j]) * ny + (vzi - vz[j]) * nz;
         typename Normal::Pair c =
             uniform ? uniform_pair : pp.pair(1.0 / (inv_mi + inv_m[j]), ri * rj / rs);
-        if constexpr (Normal::remembers_impact)
-          detail::remember_impact(pp, history.pair_damping[e], approach, c);
+        detail::remember_impact(pp, history.pair_damping[e], approach, c);
         const double fn = pp.force(rs - dist, approach, c);
         fx -= fn * nx;
         fy -= fn * ny;
@@ -207,7 +290,27 @@ void compute_contact_forces(Particles& p, const NeighborList& nl, const Column& 
     loads.side_overlap_m[i] = side_overlap;
     loads.bottom_n[i] = bottom;
     loads.lid_n[i] = lid;
-  });
+  };
+
+  // Work items of kBlock particles; the batched pair sum runs over a block's list entries.
+  constexpr std::size_t kBlock = 64;
+  parallel_for((n + kBlock - 1) / kBlock,
+               [&](std::size_t b) {
+                 const std::size_t i0 = b * kBlock, i1 = std::min(n, i0 + kBlock);
+                 if constexpr (kBatched) {
+                   double sx[kBlock], sy[kBlock], sz[kBlock];
+                   if (uniform)
+                     pair_forces_batched<true>(p, off, nb, pp, uniform_pair, i0, i1, sx, sy, sz);
+                   else
+                     pair_forces_batched<false>(p, off, nb, pp, uniform_pair, i0, i1, sx, sy, sz);
+                   for (std::size_t i = i0; i < i1; ++i)
+                     particle_forces(i, Vec3{sx[i - i0], sy[i - i0], sz[i - i0]});
+                 } else {
+                   for (std::size_t i = i0; i < i1; ++i)
+                     particle_forces(i, Vec3{});
+                 }
+               },
+               n < kParallelMinParticles ? SIZE_MAX : 0);  // threads from the same N as every loop
 }
 
 /// Elastic energy stored in all contacts [J] (each pair counted once), for energy balances.
