@@ -163,7 +163,8 @@ void write_checkpoint(const fs::path& out, const Case& c, const Simulation& sim,
   w.put(record.collisions);
   w.put(record.wall_s + wall_now);
   fs::create_directories(out / "checkpoint");
-  write_file_atomically(checkpoint_path(out, sim.step_index()), w.framed());
+  write_file_atomically(checkpoint_path(out, sim.step_index()),
+                        [&](const PieceSink& put) { w.write_framed(put); });
   // Keep the last two: if the newest were damaged, the one before still resumes.
   const auto all = checkpoints(out);
   for (std::size_t k = 2; k < all.size(); ++k)
@@ -311,7 +312,9 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
       // Nothing finished is lost: a checkpoint to resume from, and the outputs so far.
       write_checkpoint(out, c, *sim, *meters, record, seconds_since(start));
       write_file_atomically(out / "timeseries.csv", record.series);
-      write_file_atomically(out / "particles.csv", particles_csv(sim->particles()));
+      write_file_atomically(out / "particles.csv", [&](const PieceSink& put) {
+        write_particles_csv(sim->particles(), put);
+      });
       if (c.output.collisions) write_file_atomically(out / "collisions.csv", record.collisions);
       std::fprintf(stderr,
                    "\nlfb: interrupted at t = %.4g s; checkpoint written, continue with "
@@ -325,7 +328,9 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
     write_file_atomically(out / "timeseries.csv", record.series);
     write_file_atomically(out / "profiles.csv", profiles_csv(report));
     if (c.output.collisions) write_file_atomically(out / "collisions.csv", record.collisions);
-    write_file_atomically(out / "particles.csv", particles_csv(sim->particles()));
+    write_file_atomically(out / "particles.csv", [&](const PieceSink& put) {
+      write_particles_csv(sim->particles(), put);
+    });
     const auto& p = sim->particles();
     double weight = 0.0;
     for (double m : p.mass)

@@ -24,7 +24,7 @@ function(lfb_test name)
   endif()
 endfunction()
 
-lfb_test(test_core core/test_random.cpp core/test_particles.cpp)
+lfb_test(test_core core/test_random.cpp core/test_particles.cpp core/test_archive.cpp)
 lfb_test(test_correlations correlations/test_drag_coefficient.cpp
          correlations/test_terminal_velocity.cpp correlations/test_minimum_fluidization.cpp
          correlations/test_richardson_zaki.cpp correlations/test_liquid_fluctuation.cpp

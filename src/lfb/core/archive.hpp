@@ -4,7 +4,7 @@
 // corrupted file is refused rather than resumed from. The layout is the machine's own (a
 // checkpoint resumes on the machine kind that wrote it; it is not an exchange format).
 //
-//   "LFBCKPT1" | payload size (u64) | payload | FNV-1a 64 of the payload (u64)
+//   "LFBCKPT2" | payload size (u64) | payload | FNV-1a 64 of the payload (u64)
 
 #include <cstdint>
 #include <cstring>
@@ -27,6 +27,10 @@ inline std::uint64_t fnv1a64(std::string_view bytes) {
   return h;
 }
 
+/// The first 8 bytes of a checkpoint; the digit is the format, raised when the layout changes
+/// (2: the wall meter keeps only its open contacts).
+inline constexpr char kCheckpointMagic[] = "LFBCKPT2";
+
 class ArchiveWriter {
  public:
   // The bytes of a trivially copyable value, as the archive stores them.
@@ -48,15 +52,16 @@ class ArchiveWriter {
     put(static_cast<std::uint64_t>(s.size()));
     bytes_.append(s);
   }
-  /// The framed file content: magic, size, payload, checksum.
-  std::string framed() const {
-    std::string out = "LFBCKPT1";
+  /// The framed file content, piece by piece (magic, size, payload, checksum), so that a
+  /// checkpoint of a large bed is not copied whole once more.
+  template <class Sink>
+  void write_framed(const Sink& put) const {
     const auto size = static_cast<std::uint64_t>(bytes_.size());
-    out.append(bytes_of(&size), sizeof size);
-    out += bytes_;
     const std::uint64_t sum = fnv1a64(bytes_);
-    out.append(bytes_of(&sum), sizeof sum);
-    return out;
+    put(std::string_view(kCheckpointMagic, 8));
+    put(std::string_view(bytes_of(&size), sizeof size));
+    put(std::string_view(bytes_));
+    put(std::string_view(bytes_of(&sum), sizeof sum));
   }
 
  private:
@@ -68,7 +73,12 @@ class ArchiveReader {
   /// Checks the frame; throws SimulationError naming `what` when it is not a whole, intact
   /// checkpoint.
   ArchiveReader(std::string framed, std::string what) : what_(std::move(what)) {
-    if (framed.size() < 24 || framed.compare(0, 8, "LFBCKPT1") != 0)
+    if (framed.size() >= 24 && framed.compare(0, 7, kCheckpointMagic, 7) == 0 &&
+        framed.compare(0, 8, kCheckpointMagic) != 0)
+      fail("written by another version of lfb (format " + framed.substr(7, 1) +
+           ", this one reads " + std::string(kCheckpointMagic).substr(7) +
+           "): run it again from the start with --force");
+    if (framed.size() < 24 || framed.compare(0, 8, kCheckpointMagic) != 0)
       fail("not an lfb checkpoint (or cut short before its header)");
     std::uint64_t size = 0;
     std::memcpy(&size, framed.data() + 8, sizeof size);

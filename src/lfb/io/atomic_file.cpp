@@ -14,6 +14,11 @@
 namespace lfb {
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+  write_file_atomically(path, [&](const PieceSink& put) { put(content); });
+}
+
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(const PieceSink&)>& produce) {
   // Unique per process and call: the runs of a sweep write from several threads at once.
   static std::atomic<std::uint64_t> counter{0};
   const std::string tmp = path.string() + ".tmp." + std::to_string(::getpid()) + "." +
@@ -25,17 +30,28 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   };
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("open");
-  const char* data = content.data();
-  std::size_t left = content.size();
-  while (left > 0) {
-    const ssize_t w = ::write(fd, data, left);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      ::close(fd);
-      fail("write");
+  auto put = [&](std::string_view piece) {
+    const char* data = piece.data();
+    std::size_t left = piece.size();
+    while (left > 0) {
+      const ssize_t w = ::write(fd, data, left);
+      if (w < 0) {
+        if (errno == EINTR) continue;
+        ::close(fd);
+        fail("write");
+      }
+      data += w;
+      left -= static_cast<std::size_t>(w);
     }
-    data += w;
-    left -= static_cast<std::size_t>(w);
+  };
+  try {
+    produce(put);
+  } catch (const SimulationError&) {
+    throw;  // a failed write: already closed and removed
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
   }
   if (::fsync(fd) != 0) {
     ::close(fd);

@@ -3,6 +3,7 @@
 // is flushed to disk, then renamed over it. A crash leaves the old file or the new one, never half.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -10,6 +11,14 @@ namespace lfb {
 
 /// Writes `content` to `path` atomically. Throws SimulationError naming the path on failure.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
+
+/// Receives the pieces of a file in order.
+using PieceSink = std::function<void(std::string_view)>;
+
+/// The same, the content produced piece by piece by `produce` (it calls the sink for each), so
+/// that a large file (the particles of a million-sphere bed: 160 MB) is never held whole.
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(const PieceSink&)>& produce);
 
 /// Creates `dir` if need be and proves it writable by writing and removing a small file in it,
 /// so that a read-only or full file system is found before any time is spent. Throws InputError

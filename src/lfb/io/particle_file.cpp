@@ -1,11 +1,11 @@
 #include "lfb/io/particle_file.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <set>
 #include <sstream>
 #include <vector>
 
@@ -13,17 +13,28 @@
 
 namespace lfb {
 
-std::string particles_csv(const Particles& p) {
+void write_particles_csv(const Particles& p, const PieceSink& put) {
   std::string out = "id,x,y,z,vx,vy,vz,diameter\n";
-  out.reserve(out.size() + p.size() * 180);
+  constexpr std::size_t kPiece = 1 << 20;
+  out.reserve(kPiece + 512);
   char buf[512];
   for (std::uint32_t i : p.order_by_id()) {
     const int n = std::snprintf(buf, sizeof buf, "%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
                                 static_cast<long long>(p.id[i]), p.x[i], p.y[i], p.z[i], p.vx[i],
                                 p.vy[i], p.vz[i], 2.0 * p.radius[i]);
     out.append(buf, static_cast<std::size_t>(n));
+    if (out.size() >= kPiece) {
+      put(out);
+      out.clear();
+    }
   }
-  return out;
+  put(out);
+}
+
+std::string particles_csv(const Particles& p) {
+  std::string all;
+  write_particles_csv(p, [&](std::string_view piece) { all += piece; });
+  return all;
 }
 
 namespace {
@@ -59,7 +70,8 @@ Particles read_particles_csv(const std::filesystem::path& path, double default_d
                                              "' (expected id,x,y,z,vx,vy,vz[,diameter])");
   const bool has_d = col.contains("diameter");
   Particles p;
-  std::set<std::int64_t> ids;
+  // (id, line) of every row, checked for repeats at the end (a std::set cost 48 bytes a row).
+  std::vector<std::pair<std::int64_t, std::size_t>> ids;
   std::size_t line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
@@ -88,9 +100,7 @@ Particles read_particles_csv(const std::filesystem::path& path, double default_d
       throw InputError("particles.file", where + ":" + std::to_string(line_no) +
                                              ": id must be an integer of at most 2^53");
     const auto id = static_cast<std::int64_t>(idv);
-    if (!ids.insert(id).second)
-      throw InputError("particles.file",
-                       where + ":" + std::to_string(line_no) + ": id must be a unique integer");
+    ids.emplace_back(id, line_no);
     const double d = has_d ? num("diameter") : default_diameter_m;
     if (!(d > 0.0))
       throw InputError("particles.file",
@@ -98,6 +108,15 @@ Particles read_particles_csv(const std::filesystem::path& path, double default_d
     p.add(id, {num("x"), num("y"), num("z")}, {num("vx"), num("vy"), num("vz")}, d, density_kg_m3);
   }
   if (p.empty()) throw InputError("particles.file", where + " holds no particles");
+  std::sort(ids.begin(), ids.end());
+  // The first row that repeats an id, in file order: the later line of the earliest repeat.
+  std::size_t repeat = 0;
+  for (std::size_t k = 1; k < ids.size(); ++k)
+    if (ids[k].first == ids[k - 1].first && (repeat == 0 || ids[k].second < repeat))
+      repeat = ids[k].second;
+  if (repeat > 0)
+    throw InputError("particles.file",
+                     where + ":" + std::to_string(repeat) + ": id must be a unique integer");
   return p;
 }
 

@@ -22,53 +22,68 @@ std::size_t WallImpulseMeter::bin_of(double z) const {
 void WallImpulseMeter::observe(const Particles& p, const WallLoads& loads, double time_s,
                                double dt_s, std::span<const std::uint32_t> new_to_old) {
   const std::size_t n = p.size();
-  if (contacts_.size() != n) contacts_.assign(n, Contact{});
-  if (!new_to_old.empty()) apply_permutation(contacts_, new_to_old);
+  if (!new_to_old.empty() && !open_.empty()) {
+    // The open contacts follow their particles to their new slots.
+    old_to_new_.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+      old_to_new_[new_to_old[k]] = static_cast<std::uint32_t>(k);
+    for (Open& o : open_)
+      o.slot = old_to_new_[o.slot];
+    std::sort(open_.begin(), open_.end(),
+              [](const Open& a, const Open& b) { return a.slot < b.slot; });
+  }
   // The step just taken spans [t − dt, t]: its impulse belongs to the interval of its middle.
   const auto sample =
       static_cast<std::uint32_t>(std::max(0.0, (time_s - 0.5 * dt_s) / s_.sample_interval_s));
+  // Slots in ascending order, as the open contacts: a merge of the touching particles with them.
+  next_.clear();
+  std::size_t a = 0;
+  const double* overlap = loads.side_overlap_m.data();
   for (std::size_t i = 0; i < n; ++i) {
-    Contact& c = contacts_[i];
-    const bool touching = loads.side_overlap_m[i] > 0.0;
-    if (touching) {
-      if (!c.active) {
-        // First overlap: the step's second half kick has already taken dt/2 F_n / m off the
-        // wall-normal velocity; add it back for the impact speed.
-        const double r = std::hypot(p.x[i], p.y[i]);
-        const double v_n = r > 0.0 ? (p.x[i] * p.vx[i] + p.y[i] * p.vy[i]) / r : 0.0;
-        c = Contact{};
-        c.active = true;
-        c.start_s = time_s;
-        c.height_m = p.z[i];
-        c.impact_speed = std::max(v_n + 0.5 * dt_s * loads.side_n[i] * p.inv_mass[i], 0.0);
-        // The collision is counted where and when it began.
-        Tally& t = tally_at(sample, bin_of(c.height_m));
-        t.collisions += 1.0;
-        if (c.impact_speed > s_.speed_cutoff_m_s) t.fast_collisions += 1.0;
-        t.impact_speed_sum += c.impact_speed;
-      }
-      const double impulse = loads.side_n[i] * dt_s;
-      c.impulse += impulse;
-      ++c.steps;
-      const auto bin = static_cast<std::uint32_t>(bin_of(p.z[i]));
-      if (c.enduring) {
-        tally_at(sample, bin).impulse_enduring += impulse;
-      } else {
-        Pending* last = c.pending > 0 ? &c.parts[c.pending - 1] : nullptr;
-        const bool same_part = last != nullptr && last->sample == sample && last->bin == bin;
-        if (!same_part && c.pending < kPending)
-          c.parts[c.pending++] = Pending{sample, bin, impulse};
-        else  // the same interval and slab, or more of them than a collision spans: the last
-          last->impulse += impulse;
-        if (static_cast<double>(c.steps) * dt_s > s_.collisional_max_duration_s) {
-          c.enduring = true;
-          settle(c, true);
-        }
-      }
-    } else if (c.active) {
-      finish(c, p.id[i], dt_s);
+    const bool touching = overlap[i] > 0.0;
+    const bool open = a < open_.size() && open_[a].slot == i;
+    if (!touching) {
+      if (open) finish(open_[a++].contact, p.id[i], dt_s);
+      continue;
     }
+    Contact c;
+    if (open) {
+      c = open_[a++].contact;
+    } else {
+      // First overlap: the step's second half kick has already taken dt/2 F_n / m off the
+      // wall-normal velocity; add it back for the impact speed.
+      const double r = std::hypot(p.x[i], p.y[i]);
+      const double v_n = r > 0.0 ? (p.x[i] * p.vx[i] + p.y[i] * p.vy[i]) / r : 0.0;
+      c.start_s = time_s;
+      c.height_m = p.z[i];
+      c.impact_speed = std::max(v_n + 0.5 * dt_s * loads.side_n[i] * p.inv_mass[i], 0.0);
+      // The collision is counted where and when it began.
+      Tally& t = tally_at(sample, bin_of(c.height_m));
+      t.collisions += 1.0;
+      if (c.impact_speed > s_.speed_cutoff_m_s) t.fast_collisions += 1.0;
+      t.impact_speed_sum += c.impact_speed;
+    }
+    const double impulse = loads.side_n[i] * dt_s;
+    c.impulse += impulse;
+    ++c.steps;
+    const auto bin = static_cast<std::uint32_t>(bin_of(p.z[i]));
+    if (c.enduring) {
+      tally_at(sample, bin).impulse_enduring += impulse;
+    } else {
+      Pending* last = c.pending > 0 ? &c.parts[c.pending - 1] : nullptr;
+      const bool same_part = last != nullptr && last->sample == sample && last->bin == bin;
+      if (!same_part && c.pending < kPending)
+        c.parts[c.pending++] = Pending{sample, bin, impulse};
+      else  // the same interval and slab, or more of them than a collision spans: the last
+        last->impulse += impulse;
+      if (static_cast<double>(c.steps) * dt_s > s_.collisional_max_duration_s) {
+        c.enduring = true;
+        settle(c, true);
+      }
+    }
+    next_.push_back(Open{static_cast<std::uint32_t>(i), c});
   }
+  open_.swap(next_);
 }
 
 void WallImpulseMeter::settle(Contact& c, bool enduring) {
@@ -85,14 +100,13 @@ void WallImpulseMeter::finish(Contact& c, std::int64_t id, double dt_s) {
   if (listener_)
     listener_(WallCollision{id, c.start_s, c.height_m, c.impact_speed, c.impulse,
                             static_cast<double>(c.steps) * dt_s});
-  c.active = false;
 }
 
 WallImpulseMeter WallImpulseMeter::settled() const {
   WallImpulseMeter m = *this;
   m.listener_ = nullptr;
-  for (Contact& c : m.contacts_)
-    if (c.active) m.settle(c, c.enduring);
+  for (Open& o : m.open_)
+    m.settle(o.contact, o.contact.enduring);
   return m;
 }
 

@@ -72,12 +72,12 @@ class WallImpulseMeter {
   std::uint64_t collisions_total() const { return total_; }
   const WallImpulseMeterSettings& settings() const { return s_; }
   void save(ArchiveWriter& out) const {
-    out.put(contacts_);
+    out.put(open_);
     out.put(tallies_);
     out.put(total_);
   }
   void load(ArchiveReader& in) {
-    in.get(contacts_);
+    in.get(open_);
     in.get(tallies_);
     in.get(total_);
   }
@@ -90,7 +90,6 @@ class WallImpulseMeter {
   };
   static constexpr std::size_t kPending = 8;
   struct Contact {
-    bool active = false;
     bool enduring = false;  // lasted past collisional_max_duration_s
     std::uint32_t pending = 0;
     std::uint64_t steps = 0;
@@ -105,8 +104,16 @@ class WallImpulseMeter {
 
   WallImpulseMeterSettings s_;
   std::size_t bins_;
-  std::vector<Contact> contacts_;  // per slot of the particle store
-  std::vector<Tally> tallies_;     // sample-major
+  // The open contacts only, by ascending slot of the particle store: a few per cent of a large
+  // bed touches the side wall, and a contact per particle (176 bytes) was two thirds of lfb's
+  // memory at N = 1,000,000 and a cache line read per particle and step.
+  struct Open {
+    std::uint32_t slot = 0;
+    Contact contact;
+  };
+  std::vector<Open> open_, next_;
+  std::vector<std::uint32_t> old_to_new_;  // scratch for a re-sort
+  std::vector<Tally> tallies_;             // sample-major
   std::uint64_t total_ = 0;
   std::function<void(const WallCollision&)> listener_;
 };
