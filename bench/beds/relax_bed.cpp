@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
   for (double z : p.z)
     zmax = zmax > z ? zmax : z;
   std::fprintf(f, "LAMMPS data file: %ld spheres, relaxed by bench/beds/relax_bed\n\n", n);
-  std::fprintf(f, "%zu atoms\n1 atom types\n\n%.16e %.16e xlo xhi\n%.16e %.16e ylo yhi\n", p.size(),
+  // 2 atom types, as LIGGGHTS writes its beds: its inputs make the walls material type 2.
+  std::fprintf(f, "%zu atoms\n2 atom types\n\n%.16e %.16e xlo xhi\n%.16e %.16e ylo yhi\n", p.size(),
                -R, R, -R, R);
   std::fprintf(f, "%.16e %.16e zlo zhi\n\nAtoms\n\n", -0.002, zmax + 3.0 * 0.008);
   const auto order = p.order_by_id();

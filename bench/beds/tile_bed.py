@@ -102,7 +102,7 @@ def main():
     zmax = max(r[4] for r in kept)
     with open(out, "w") as f:
         f.write(f"LAMMPS data file: {n} spheres tiled from {src} by bench/beds/tile_bed.py\n\n")
-        f.write(f"{n} atoms\n1 atom types\n\n")
+        f.write(f"{n} atoms\n2 atom types\n\n")
         f.write(f"{-R:.16e} {R:.16e} xlo xhi\n{-R:.16e} {R:.16e} ylo yhi\n")
         f.write(f"{-0.002:.16e} {zmax + 3 * d:.16e} zlo zhi\n\nAtoms\n\n")
         for i, r in enumerate(kept, 1):

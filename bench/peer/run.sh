@@ -66,6 +66,7 @@ for N in $NS; do
   D[$N]=$("$BUILD/bench/peer_bed_case" "$BEDS/bed_$N.data" "$N" "${S[$N]}" "$OUT/cases")
 done
 
+failed=0
 csv=$OUT/runs.csv
 echo "code,N,D_m,steps,threads,rep,loop_s,maxrss_kB,kinetic_energy_j,neighbor_builds" > "$csv"
 for rep in $(seq 1 "$REPS"); do
@@ -85,7 +86,7 @@ for rep in $(seq 1 "$REPS"); do
             (cd "$OUT" && /usr/bin/time -v "${pre[@]}" $bin -in $in -var data "$BEDS/bed_$N.data" \
                -var D "${D[$N]}" -var nsteps "${S[$N]}" -log "logs/$tag.log" -nocite -screen none \
                2> "logs/$tag.time") ;;
-        esac || { echo "peer run: $tag failed (see $OUT/logs/$tag*)" >&2; exit 1; }
+        esac || { echo "peer run: $tag failed (see $OUT/logs/$tag*): left out" >&2; failed=1; continue; }
         python3 - "$code" "$N" "${D[$N]}" "${S[$N]}" "$T" "$rep" "$OUT/logs/$tag" >> "$csv" <<'PY'
 import json, re, sys
 code, N, D, S, T, rep, base = sys.argv[1:]
@@ -135,3 +136,4 @@ for (N, T, code) in sorted(g, key=lambda k: (k[0], k[1], k[2] != "lfb", k[2])):
           f"{ratio} | {scaling} | {v[0]['kinetic_energy_j']} | {v[0]['neighbor_builds']} | {len(v)} |")
 print("\nPeak RSS of an MPI run is that of its largest rank (time -v on mpirun), as in peer-bench.")
 PY
+[ "$failed" = 0 ] || { echo "peer run: some runs failed (above); the table leaves them out" >&2; exit 1; }
