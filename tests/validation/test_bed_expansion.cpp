@@ -118,9 +118,11 @@ INSTANTIATE_TEST_SUITE_P(PaperCase, BedExpansionAbove,
                          ::testing::Values(std::pair{0.08, BuoyancyDragFormulation::paper_literal},
                                            std::pair{0.16, BuoyancyDragFormulation::consistent}));
 
-// The validity flag of physics.md §5/§9 sees the artefact: with the axial kernel and no
-// fluctuations, the bed at 0.16 m/s carries a frozen packed plug on its top (ε_s ≈ 0.55, θ a few
-// percent of the bed's), and the report says the run is not valid.
+// The validity flag of physics.md §5/§9 sees the artefact: with a wide axial kernel (σ_ε = 2 d;
+// physics.md §9: σ_ε ≥ 1.5 d freezes dense beds into packed blocks) and no fluctuations, the bed
+// at 0.16 m/s carries a packed block (ε_s ≈ 0.6 at z = 0.09 m in each of seeds 1-6), and the
+// report says the run is not valid. (At σ_ε = 1 d the plug is a matter of the trajectory: it
+// formed in 2 of seeds 1-6, and this test's seed 3 lost it when the pair sums' rounding changed.)
 TEST(BedExpansion, AFrozenPlugIsFlagged) {
   Case c;
   c.time.time_step_s = 1e-4;
@@ -128,6 +130,7 @@ TEST(BedExpansion, AFrozenPlugIsFlagged) {
   c.liquid.superficial_velocity_m_s = 0.16;
   c.liquid.fluctuations = FluctuationProcess::off;
   c.liquid.voidage = VoidageChoice::axial_kernel;
+  c.liquid.voidage_sigma_m = 2.0 * c.particles.diameter_m;
   Simulation sim(c, insert_random(c.column, {201, 0.008, 2500.0, 3}));
   BedMeasurement meters(sim, 0.01);
   meters.observe(sim);
