@@ -30,6 +30,7 @@ void write_file_atomically(const std::filesystem::path& path,
   };
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("open");
+  bool closed = false;  // a failed write closes and removes the file itself
   auto put = [&](std::string_view piece) {
     const char* data = piece.data();
     std::size_t left = piece.size();
@@ -38,6 +39,7 @@ void write_file_atomically(const std::filesystem::path& path,
       if (w < 0) {
         if (errno == EINTR) continue;
         ::close(fd);
+        closed = true;
         fail("write");
       }
       data += w;
@@ -46,11 +48,11 @@ void write_file_atomically(const std::filesystem::path& path,
   };
   try {
     produce(put);
-  } catch (const SimulationError&) {
-    throw;  // a failed write: already closed and removed
   } catch (...) {
-    ::close(fd);
-    ::unlink(tmp.c_str());
+    if (!closed) {
+      ::close(fd);
+      ::unlink(tmp.c_str());
+    }
     throw;
   }
   if (::fsync(fd) != 0) {
