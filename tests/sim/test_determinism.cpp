@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "lfb/geometry/insertion.hpp"
+#include "lfb/sim/bed_measurement.hpp"
 #include "lfb/sim/simulation.hpp"
 #include "support/cases.hpp"
 
@@ -51,6 +52,51 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalBits) {
     EXPECT_EQ(a.vz, b.vz);
     EXPECT_EQ(a.wx, b.wx);
     EXPECT_EQ(a.wz, b.wz);
+  }
+}
+
+// A step leaves its second half kick owed until the next step's first or until something reads
+// the velocities (Simulation::step). Reading them after every step, which completes the kick
+// each time, changes no bit of the trajectory, and the wall meter, which reads the state as
+// stepped with the velocities half a step behind, sees the same impact speeds.
+TEST(Determinism, ReadingTheVelocitiesEveryStepChangesNoBit) {
+  for (bool friction : {false, true}) {
+    const Case c = busy_case(friction);
+    struct Run {
+      Particles end;
+      std::vector<WallCollision> collisions;
+    };
+    auto run_reading = [&](bool read_every_step) {
+      omp_set_num_threads(1);
+      Simulation sim(c, insert_random(c.column, {c.particles.count, c.particles.diameter_m,
+                                                 c.particles.density_kg_m3, c.seed,
+                                                 c.particles.initial_velocity_m_s}));
+      BedMeasurement meter(sim, 0.001);
+      Run r;
+      meter.wall().set_listener([&](const WallCollision& e) { r.collisions.push_back(e); });
+      double speed_sum = 0.0;
+      for (int s = 0; s < 3000; ++s) {
+        sim.step();
+        if (read_every_step) speed_sum += sim.particles().vz[0];
+        meter.observe(sim);
+      }
+      EXPECT_TRUE(std::isfinite(speed_sum));
+      r.end = sim.particles();
+      return r;
+    };
+    const Run lazy = run_reading(false), eager = run_reading(true);
+    EXPECT_EQ(lazy.end.x, eager.end.x);
+    EXPECT_EQ(lazy.end.vx, eager.end.vx);
+    EXPECT_EQ(lazy.end.vz, eager.end.vz);
+    EXPECT_EQ(lazy.end.wy, eager.end.wy);
+    ASSERT_GT(lazy.collisions.size(), 20u)
+        << lazy.collisions.size() << " the run must have wall collisions to compare";
+    ASSERT_EQ(lazy.collisions.size(), eager.collisions.size());
+    for (std::size_t k = 0; k < lazy.collisions.size(); ++k) {
+      EXPECT_EQ(lazy.collisions[k].particle_id, eager.collisions[k].particle_id);
+      EXPECT_EQ(lazy.collisions[k].impact_speed_m_s, eager.collisions[k].impact_speed_m_s) << k;
+      EXPECT_EQ(lazy.collisions[k].impulse_n_s, eager.collisions[k].impulse_n_s) << k;
+    }
   }
 }
 

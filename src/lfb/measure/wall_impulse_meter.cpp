@@ -20,7 +20,8 @@ std::size_t WallImpulseMeter::bin_of(double z) const {
 }
 
 void WallImpulseMeter::observe(const Particles& p, const WallLoads& loads, double time_s,
-                               double dt_s, std::span<const std::uint32_t> new_to_old) {
+                               double dt_s, std::span<const std::uint32_t> new_to_old,
+                               double velocity_lag_s) {
   const std::size_t n = p.size();
   if (!new_to_old.empty() && !open_.empty()) {
     // The open contacts follow their particles to their new slots.
@@ -53,10 +54,16 @@ void WallImpulseMeter::observe(const Particles& p, const WallLoads& loads, doubl
       // First overlap: the step's second half kick has already taken dt/2 F_n / m off the
       // wall-normal velocity; add it back for the impact speed.
       const double r = std::hypot(p.x[i], p.y[i]);
-      const double v_n = r > 0.0 ? (p.x[i] * p.vx[i] + p.y[i] * p.vy[i]) / r : 0.0;
+      const double im = p.inv_mass[i];
+      double vx = p.vx[i], vy = p.vy[i];
+      if (velocity_lag_s > 0.0) {
+        vx += velocity_lag_s * p.fx[i] * im;
+        vy += velocity_lag_s * p.fy[i] * im;
+      }
+      const double v_n = r > 0.0 ? (p.x[i] * vx + p.y[i] * vy) / r : 0.0;
       c.start_s = time_s;
       c.height_m = p.z[i];
-      c.impact_speed = std::max(v_n + 0.5 * dt_s * loads.side_n[i] * p.inv_mass[i], 0.0);
+      c.impact_speed = std::max(v_n + 0.5 * dt_s * loads.side_n[i] * im, 0.0);
       // The collision is counted where and when it began.
       Tally& t = tally_at(sample, bin_of(c.height_m));
       t.collisions += 1.0;

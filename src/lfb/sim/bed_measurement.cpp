@@ -61,8 +61,8 @@ BedMeasurement::BedMeasurement(const Simulation& sim, double sample_interval_s)
 void BedMeasurement::observe(const Simulation& sim) {
   const std::uint64_t step = sim.step_index();
   if (step > 0)
-    wall_.observe(sim.particles(), sim.wall_loads(), sim.time_s(), sim.case_().time.time_step_s,
-                  sim.reordered_in_last_step());
+    wall_.observe(sim.particles_as_stepped(), sim.wall_loads(), sim.time_s(),
+                  sim.case_().time.time_step_s, sim.reordered_in_last_step(), sim.velocity_lag_s());
   if (step % steps_per_sample_ == 0 && step != last_sampled_step_) {
     const auto* liquid = sim.liquid();
     sampler_.sample(sim.particles(), sim.time_s(), sim.wall_force_totals().lid_n,

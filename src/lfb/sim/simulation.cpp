@@ -98,6 +98,7 @@ bool Simulation::make_liquid() {
 }
 
 void Simulation::save(ArchiveWriter& out) const {
+  complete_kick();
   p_.save(out);
   out.put(step_index_);
   nl_.save(out);
@@ -133,19 +134,35 @@ void Simulation::step() {
   const std::size_t n = p_.size();
   const double half = 0.5 * dt_;
   const double *xr = nl_.x_ref().data(), *yr = nl_.y_ref().data(), *zr = nl_.z_ref().data();
-  // Eq. 9: s(t+Δt) = s + v Δt + ½ a Δt², as a half kick followed by a drift.
-  const double max_d2 = parallel_max(n, [&](std::size_t i) {
-    const double im = p_.inv_mass[i];
-    p_.vx[i] += half * p_.fx[i] * im;
-    p_.vy[i] += half * p_.fy[i] * im;
-    p_.vz[i] += half * p_.fz[i] * im;
-    p_.x[i] += dt_ * p_.vx[i];
-    p_.y[i] += dt_ * p_.vy[i];
-    p_.z[i] += dt_ * p_.vz[i];
-    const double dx = p_.x[i] - xr[i], dy = p_.y[i] - yr[i], dz = p_.z[i] - zr[i];
-    return dx * dx + dy * dy + dz * dz;
-  });
-  if (rotation_) half_kick_rotation();
+  // Eq. 9: s(t+Δt) = s + v Δt + ½ a Δt², as a half kick followed by a drift. The last step's
+  // second half kick, still owed unless something read the velocities since, goes in the same
+  // pass: one sweep over the state instead of two, and the same arithmetic as two sweeps.
+  auto kick_and_drift = [&](auto owed) {
+    return parallel_max(n, [&](std::size_t i) {
+      const double im = p_.inv_mass[i];
+      double vx = p_.vx[i], vy = p_.vy[i], vz = p_.vz[i];
+      if constexpr (decltype(owed)::value) {
+        vx += half * p_.fx[i] * im;
+        vy += half * p_.fy[i] * im;
+        vz += half * p_.fz[i] * im;
+      }
+      vx += half * p_.fx[i] * im;
+      vy += half * p_.fy[i] * im;
+      vz += half * p_.fz[i] * im;
+      p_.vx[i] = vx;
+      p_.vy[i] = vy;
+      p_.vz[i] = vz;
+      p_.x[i] += dt_ * vx;
+      p_.y[i] += dt_ * vy;
+      p_.z[i] += dt_ * vz;
+      const double dx = p_.x[i] - xr[i], dy = p_.y[i] - yr[i], dz = p_.z[i] - zr[i];
+      return dx * dx + dy * dy + dz * dz;
+    });
+  };
+  const double max_d2 =
+      kick_owed_ ? kick_and_drift(std::true_type{}) : kick_and_drift(std::false_type{});
+  if (rotation_) half_kick_rotation(kick_owed_ ? 2 : 1);
+  kick_owed_ = false;
   reordered_ = nl_.is_stale(max_d2);
   if (reordered_) {
     rebuild_neighbors();
@@ -158,26 +175,36 @@ void Simulation::step() {
       liquid_->update_interval(p_, next / steps_per_interval_, dt_);
     liquid_->advance(p_, next);
   }
-  // Forces at the new positions with the half-step velocities (physics.md §4).
+  // Forces at the new positions with the half-step velocities (physics.md §4). The second half
+  // kick waits for the next step or for a reader of the velocities (complete_kick).
   compute_forces();
-  parallel_for(n, [&](std::size_t i) {
+  kick_owed_ = true;
+  ++step_index_;
+}
+
+void Simulation::complete_kick() const {
+  if (!kick_owed_) return;
+  const double half = 0.5 * dt_;
+  parallel_for(p_.size(), [&](std::size_t i) {
     const double im = p_.inv_mass[i];
     p_.vx[i] += half * p_.fx[i] * im;
     p_.vy[i] += half * p_.fy[i] * im;
     p_.vz[i] += half * p_.fz[i] * im;
   });
-  if (rotation_) half_kick_rotation();
-  ++step_index_;
+  if (rotation_) half_kick_rotation(1);
+  kick_owed_ = false;
 }
 
-void Simulation::half_kick_rotation() {
+void Simulation::half_kick_rotation(int halves) const {
   const double half = 0.5 * dt_;
   const std::size_t n = p_.size();
   parallel_for(n, [&](std::size_t i) {
     const double ii = p_.inv_inertia[i];
-    p_.wx[i] += half * p_.tx[i] * ii;
-    p_.wy[i] += half * p_.ty[i] * ii;
-    p_.wz[i] += half * p_.tz[i] * ii;
+    for (int k = 0; k < halves; ++k) {
+      p_.wx[i] += half * p_.tx[i] * ii;
+      p_.wy[i] += half * p_.ty[i] * ii;
+      p_.wz[i] += half * p_.tz[i] * ii;
+    }
   });
 }
 
@@ -188,6 +215,7 @@ void Simulation::advance_to(double t_s) {
 }
 
 Energies Simulation::energies() const {
+  complete_kick();
   Energies e;
   e.translational_j = ordered_sum(p_.size(), [&](std::size_t i) {
     return 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
@@ -214,6 +242,7 @@ WallForceTotals Simulation::wall_force_totals() const {
 }
 
 std::string Simulation::problem(double max_overlap_share) const {
+  complete_kick();
   const std::size_t n = p_.size();
   const double R = case_data_.column.radius_m(), H = case_data_.column.height_m;
   const std::string at = "at step " + std::to_string(step_index_) +

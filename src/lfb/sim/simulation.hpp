@@ -1,6 +1,8 @@
 #pragma once
 // Simulation: owns the particle state and advances it (physics.md §4, velocity Verlet with the
-// half-step velocity in the velocity-dependent forces, as LAMMPS/LIGGGHTS fix nve/sphere).
+// half-step velocity in the velocity-dependent forces, as LAMMPS/LIGGGHTS fix nve/sphere). A
+// step's second half kick is done by the next step's first pass, or by the first reader of the
+// velocities, whichever comes first: the same arithmetic, one sweep over the state fewer.
 
 #include <cstdint>
 #include <optional>
@@ -50,7 +52,17 @@ class Simulation {
   double time_s() const { return static_cast<double>(step_index_) * dt_; }
   std::uint64_t step_index() const { return step_index_; }
   const Case& case_() const { return case_data_; }
-  const Particles& particles() const { return p_; }
+  /// The particles at time_s(): positions, velocities and forces of the same instant.
+  const Particles& particles() const {
+    complete_kick();
+    return p_;
+  }
+  /// The particles as the last step left them: positions and forces at time_s(), the velocities
+  /// (and spins) velocity_lag_s() behind, v(t) = v + velocity_lag_s() f / m. Reading them does
+  /// not make the next step sweep the state once more; for observers of every step that read
+  /// few velocities (the wall meter).
+  const Particles& particles_as_stepped() const { return p_; }
+  double velocity_lag_s() const { return kick_owed_ ? 0.5 * dt_ : 0.0; }
   const WallLoads& wall_loads() const { return loads_; }
   const NeighborList& neighbor_list() const { return nl_; }
   /// When the last step re-sorted the particle store: new slot k held old slot [k]. Empty when
@@ -89,10 +101,15 @@ class Simulation {
   /// Sets up the liquid model when the case has one (true then).
   bool make_liquid();
   void compute_forces();
-  void half_kick_rotation();
+  /// The last step's second half kick, when it is still owed: p_ then holds v(t) (step()).
+  void complete_kick() const;
+  void half_kick_rotation(int halves) const;
 
   Case case_data_;
-  Particles p_;
+  // Mutable: the second half kick of a step is done lazily (step(), complete_kick()), so a
+  // const reader of the velocities may complete it; nothing else changes p_ behind const.
+  mutable Particles p_;
+  mutable bool kick_owed_ = false;
   NeighborList nl_;
   WallLoads loads_;
   ContactHistory history_;
