@@ -6,6 +6,7 @@
 #include <omp.h>
 #include <cmath>
 
+#include "lfb/core/archive.hpp"
 #include "lfb/geometry/insertion.hpp"
 #include "lfb/sim/bed_measurement.hpp"
 #include "lfb/sim/simulation.hpp"
@@ -98,6 +99,42 @@ TEST(Determinism, ReadingTheVelocitiesEveryStepChangesNoBit) {
       EXPECT_EQ(lazy.collisions[k].impulse_n_s, eager.collisions[k].impulse_n_s) << k;
     }
   }
+}
+
+// The force loop leaves the wall loads of a particle that touches no wall unwritten when they
+// were zero already (WallLoads::touched). A checkpoint taken at the last step of a wall contact
+// must still clear them at the next step, as the run that never stopped does.
+TEST(Resume, AWallContactEndingRightAfterTheCheckpointLeavesNoLoad) {
+  const Case c = testing::paper_dry_case();
+  const double r = 0.5 * c.particles.diameter_m;
+  const Particles start =
+      testing::one_particle(c, {c.column.radius_m() - r - 1e-4, 0.0, 0.1}, {0.2, 0.0, 0.0});
+  Simulation through(c, start);
+  int last_touching = -1;
+  for (int s = 0; s < 5000; ++s) {
+    through.step();
+    if (through.wall_loads().side_overlap_m[0] > 0.0)
+      last_touching = s;
+    else if (last_touching >= 0)
+      break;
+  }
+  ASSERT_GT(last_touching, 0) << "the sphere must hit the side wall and leave it";
+  EXPECT_EQ(through.wall_loads().side_n[0], 0.0);
+
+  Simulation before(c, start);
+  for (int s = 0; s <= last_touching; ++s)
+    before.step();
+  ASSERT_GT(before.wall_loads().side_overlap_m[0], 0.0);
+  ArchiveWriter w;
+  before.save(w);
+  std::string framed;
+  w.write_framed([&](std::string_view piece) { framed += piece; });
+  ArchiveReader in(std::move(framed), "test");
+  Simulation resumed(c, in);
+  resumed.step();
+  EXPECT_EQ(resumed.wall_loads().side_n[0], 0.0);
+  EXPECT_EQ(resumed.wall_loads().side_overlap_m[0], 0.0);
+  EXPECT_EQ(resumed.particles().vx, through.particles().vx);
 }
 
 // A state gone bad is named, not written out: a velocity that is not finite.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "lfb/contact/contact_history.hpp"
 #include "lfb/contact/neighbor_list.hpp"
@@ -168,10 +169,15 @@ void compute_contact_forces(Particles& p, const NeighborList& nl, const Column& 
   // The frictionless law without memory (the paper's case) sums its pairs in a batched loop.
   constexpr bool kBatched = !Tangential::enabled && !Normal::remembers_impact;
   // Everything but the batched pair sum: body force, the scalar pair loops, the walls.
-  auto particle_forces = [&](std::size_t i, const Vec3& pair_sum) {
-    const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i], inv_mi = inv_m[i];
+  // Equal spheres take their radius and mass from registers, not from three arrays per particle.
+  const double r0 = n > 0 ? rad[0] : 0.0, m0 = n > 0 ? p.mass[0] : 0.0,
+               inv_m0 = n > 0 ? inv_m[0] : 0.0;
+  auto particle_forces = [&](auto uniform_tag, std::size_t i, const Vec3& pair_sum) {
+    constexpr bool kUniform = decltype(uniform_tag)::value;
+    const double xi = x[i], yi = y[i], zi = z[i];
+    const double ri = kUniform ? r0 : rad[i], inv_mi = kUniform ? inv_m0 : inv_m[i];
     const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
-    const double mi = p.mass[i];
+    const double mi = kUniform ? m0 : p.mass[i];
     double fx = mi * body_acceleration.x + pair_sum.x, fy = mi * body_acceleration.y + pair_sum.y,
            fz = mi * body_acceleration.z + pair_sum.z;
     Vec3 torque{};
@@ -286,31 +292,40 @@ void compute_contact_forces(Particles& p, const NeighborList& nl, const Column& 
       p.ty[i] = torque.y;
       p.tz[i] = torque.z;
     }
-    loads.side_n[i] = side;
-    loads.side_overlap_m[i] = side_overlap;
-    loads.bottom_n[i] = bottom;
-    loads.lid_n[i] = lid;
+    // Most particles touch no wall, step after step: their loads stay zero and are not written.
+    const bool touches = side != 0.0 || side_overlap != 0.0 || bottom != 0.0 || lid != 0.0;
+    if (touches || loads.touched[i] != 0) {
+      loads.side_n[i] = side;
+      loads.side_overlap_m[i] = side_overlap;
+      loads.bottom_n[i] = bottom;
+      loads.lid_n[i] = lid;
+      loads.touched[i] = touches ? 1 : 0;
+    }
   };
 
   // Work items of kBlock particles; the batched pair sum runs over a block's list entries.
   constexpr std::size_t kBlock = 64;
-  parallel_for((n + kBlock - 1) / kBlock,
-               [&](std::size_t b) {
-                 const std::size_t i0 = b * kBlock, i1 = std::min(n, i0 + kBlock);
-                 if constexpr (kBatched) {
-                   double sx[kBlock], sy[kBlock], sz[kBlock];
-                   if (uniform)
-                     pair_forces_batched<true>(p, off, nb, pp, uniform_pair, i0, i1, sx, sy, sz);
-                   else
-                     pair_forces_batched<false>(p, off, nb, pp, uniform_pair, i0, i1, sx, sy, sz);
-                   for (std::size_t i = i0; i < i1; ++i)
-                     particle_forces(i, Vec3{sx[i - i0], sy[i - i0], sz[i - i0]});
-                 } else {
-                   for (std::size_t i = i0; i < i1; ++i)
-                     particle_forces(i, Vec3{});
-                 }
-               },
-               n < kParallelMinParticles ? SIZE_MAX : 0);  // threads from the same N as every loop
+  parallel_for(
+      (n + kBlock - 1) / kBlock,
+      [&](std::size_t b) {
+        const std::size_t i0 = b * kBlock, i1 = std::min(n, i0 + kBlock);
+        if constexpr (kBatched) {
+          double sx[kBlock], sy[kBlock], sz[kBlock];
+          if (uniform) {
+            pair_forces_batched<true>(p, off, nb, pp, uniform_pair, i0, i1, sx, sy, sz);
+            for (std::size_t i = i0; i < i1; ++i)
+              particle_forces(std::true_type{}, i, Vec3{sx[i - i0], sy[i - i0], sz[i - i0]});
+          } else {
+            pair_forces_batched<false>(p, off, nb, pp, uniform_pair, i0, i1, sx, sy, sz);
+            for (std::size_t i = i0; i < i1; ++i)
+              particle_forces(std::false_type{}, i, Vec3{sx[i - i0], sy[i - i0], sz[i - i0]});
+          }
+        } else {
+          for (std::size_t i = i0; i < i1; ++i)
+            particle_forces(std::false_type{}, i, Vec3{});
+        }
+      },
+      n < kParallelMinParticles ? SIZE_MAX : 0);  // threads from the same N as every loop
 }
 
 /// Elastic energy stored in all contacts [J] (each pair counted once), for energy balances.

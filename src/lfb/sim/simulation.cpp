@@ -137,9 +137,10 @@ void Simulation::step() {
   // Eq. 9: s(t+Δt) = s + v Δt + ½ a Δt², as a half kick followed by a drift. The last step's
   // second half kick, still owed unless something read the velocities since, goes in the same
   // pass: one sweep over the state instead of two, and the same arithmetic as two sweeps.
-  auto kick_and_drift = [&](auto owed) {
+  const double inv_m0 = n > 0 ? p_.inv_mass[0] : 0.0;
+  auto kick_and_drift = [&](auto owed, auto uniform) {
     return parallel_max(n, [&](std::size_t i) {
-      const double im = p_.inv_mass[i];
+      const double im = decltype(uniform)::value ? inv_m0 : p_.inv_mass[i];
       double vx = p_.vx[i], vy = p_.vy[i], vz = p_.vz[i];
       if constexpr (decltype(owed)::value) {
         vx += half * p_.fx[i] * im;
@@ -160,7 +161,10 @@ void Simulation::step() {
     });
   };
   const double max_d2 =
-      kick_owed_ ? kick_and_drift(std::true_type{}) : kick_and_drift(std::false_type{});
+      kick_owed_ ? (equal_spheres_ ? kick_and_drift(std::true_type{}, std::true_type{})
+                                   : kick_and_drift(std::true_type{}, std::false_type{}))
+                 : (equal_spheres_ ? kick_and_drift(std::false_type{}, std::true_type{})
+                                   : kick_and_drift(std::false_type{}, std::false_type{}));
   if (rotation_) half_kick_rotation(kick_owed_ ? 2 : 1);
   kick_owed_ = false;
   reordered_ = nl_.is_stale(max_d2);
