@@ -165,6 +165,45 @@ TEST(DiFeliceDrag, PointsAlongTheSlipAndScalesWithCdFactor) {
   expect_linear_in_cd_factor<DiFeliceDrag>();
 }
 
+// The liquid model's path: eight particles at a time with the vector exp and log10. Each lane is
+// force() to a few ulp (libmvec's bound is 4 ulp per function) wherever its lane is in the block,
+// the table rows included, and a lane without slip gets no force.
+TEST(DiFeliceDrag, EightLanesAtOnceAreTheScalarForce) {
+  const DiFeliceDrag drag{kDensity, kViscosity, 1.092};
+  const double eps_of[] = {0.9, 0.5, 0.6, 0.75, 0.95, 0.38, 0.62, 0.45};
+  const double re_of[] = {0.5, 31.622776601683793, 200.0, 2000.0, 5000.0, 3.0, 812.0, 1e-3};
+  for (std::size_t shift = 0; shift < DiFeliceDrag::kLanes; ++shift) {
+    DiFeliceDrag::Lanes l{};
+    Vec3 slip[DiFeliceDrag::kLanes];
+    for (std::size_t k = 0; k < DiFeliceDrag::kLanes; ++k) {
+      const std::size_t row = (k + shift) % DiFeliceDrag::kLanes;
+      const double speed = slip_speed(re_of[row], eps_of[row]);
+      slip[k] = Vec3{0.3 * speed, -0.4 * speed, std::sqrt(0.75) * speed};
+      l.wx[k] = slip[k].x;
+      l.wy[k] = slip[k].y;
+      l.wz[k] = slip[k].z;
+      l.liquid_fraction[k] = eps_of[row];
+      l.log_liquid_fraction[k] = std::log(eps_of[row]);
+      l.diameter_m[k] = kDiameter;
+    }
+    drag.force_lanes(l);
+    for (std::size_t k = 0; k < DiFeliceDrag::kLanes; ++k) {
+      const std::size_t row = (k + shift) % DiFeliceDrag::kLanes;
+      SCOPED_TRACE(re_of[row]);
+      const Vec3 f = drag.force(slip[k], eps_of[row], kDiameter);
+      expect_relative(l.fx[k], f.x, 1e-14);
+      expect_relative(l.fy[k], f.y, 1e-14);
+      expect_relative(l.fz[k], f.z, 1e-14);
+    }
+  }
+  DiFeliceDrag::Lanes idle{};
+  idle.liquid_fraction[0] = 0.5;
+  idle.diameter_m[0] = kDiameter;
+  drag.force_lanes(idle);
+  for (std::size_t k = 0; k < DiFeliceDrag::kLanes; ++k)
+    EXPECT_EQ(idle.fx[k] + idle.fy[k] + idle.fz[k], 0.0);
+}
+
 // -------------------------------------------------------------------------------------- Beetstra
 
 TEST(BeetstraDragTable, MatchesEq16) {

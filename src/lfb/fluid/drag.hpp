@@ -10,6 +10,7 @@
 // physics.md §2; 1 when none).
 
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 
 #include "lfb/core/vec3.hpp"
@@ -48,6 +49,18 @@ struct DiFeliceDrag {
                              diameter_m * std::exp((2.0 - chi) * log_liquid_fraction) * w;
     return magnitude * slip;
   }
+
+  /// force() for kLanes particles at once, each lane the same formula; the exponential and the
+  /// logarithm come from the vector math library where the compiler has one (glibc's libmvec, at
+  /// most 4 ulp from the scalar functions: drag_lanes.cpp). A lane with zero slip gets zero force,
+  /// so unused lanes may be filled with zeros.
+  static constexpr std::size_t kLanes = 8;
+  struct Lanes {
+    double wx[kLanes], wy[kLanes], wz[kLanes];  // slip [m/s]
+    double liquid_fraction[kLanes], log_liquid_fraction[kLanes], diameter_m[kLanes];
+    double fx[kLanes], fy[kLanes], fz[kLanes];  // out: the force [N]
+  };
+  void force_lanes(Lanes& l) const;
 };
 
 /// Wen & Yu (1966) as used in DEM-CFD: C_d of Schiller & Naumann,

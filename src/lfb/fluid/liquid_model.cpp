@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <type_traits>
 
 #include "lfb/core/parallel.hpp"
 #include "lfb/core/random.hpp"
@@ -157,6 +159,13 @@ void LiquidModel::add_forces(Particles& p) const {
   const bool consistent = s_.formulation == BuoyancyDragFormulation::consistent;
   const bool frozen = s_.drag_coefficient_update == DragCoefficientUpdate::interval;
   with_closure([&](const auto& closure) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(closure)>, DiFeliceDrag>) {
+      // The paper's closure, the exponentials eight particles at a time (drag_lanes.cpp).
+      if (s_.drag_on && !frozen) {
+        add_di_felice_forces(p, closure, consistent);
+        return;
+      }
+    }
     parallel_for(n, [&](std::size_t i) {
       // Eq. 8: the Archimedes part of F_gb, ρ_L V_i g with each particle's own volume.
       if (s_.buoyancy_on) {
@@ -180,6 +189,43 @@ void LiquidModel::add_forces(Particles& p) const {
       p.fz[i] += f.z;
     });
   });
+}
+
+void LiquidModel::add_di_felice_forces(Particles& p, const DiFeliceDrag& closure,
+                                       bool consistent) const {
+  const std::size_t n = p.size();
+  constexpr std::size_t kLanes = DiFeliceDrag::kLanes;
+  parallel_for((n + kLanes - 1) / kLanes,
+               [&](std::size_t b) {
+                 const std::size_t i0 = b * kLanes, lanes = std::min(kLanes, n - i0);
+                 DiFeliceDrag::Lanes l{};  // unused lanes: no slip, no force
+                 double eps[kLanes];
+                 for (std::size_t k = 0; k < lanes; ++k) {
+                   const std::size_t i = i0 + k;
+                   eps[k] = liquid_fraction(i);
+                   const Vec3 w = slip(p, i, eps[k]);
+                   l.wx[k] = w.x;
+                   l.wy[k] = w.y;
+                   l.wz[k] = w.z;
+                   l.liquid_fraction[k] = eps[k];
+                   l.log_liquid_fraction[k] = log_eps_[i];
+                   l.diameter_m[k] = 2.0 * p.radius[i];
+                 }
+                 closure.force_lanes(l);
+                 for (std::size_t k = 0; k < lanes; ++k) {
+                   const std::size_t i = i0 + k;
+                   Vec3 f{l.fx[k], l.fy[k], l.fz[k]};
+                   if (consistent) f *= 1.0 / eps[k];
+                   if (s_.buoyancy_on) {  // Eq. 8, as in add_forces
+                     const double r = p.radius[i];
+                     p.fz[i] += buoyancy_per_volume_ * (4.0 / 3.0 * std::numbers::pi) * r * r * r;
+                   }
+                   p.fx[i] += f.x;
+                   p.fy[i] += f.y;
+                   p.fz[i] += f.z;
+                 }
+               },
+               n < kParallelMinParticles ? SIZE_MAX : 0);
 }
 
 Vec3 LiquidModel::drag_on_resting_particle(double eps) const {

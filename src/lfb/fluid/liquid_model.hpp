@@ -103,6 +103,8 @@ class LiquidModel {
  private:
   double liquid_fraction(std::size_t i) const;
   Vec3 slip(const Particles& p, std::size_t i, double eps) const;
+  /// add_forces for the Di Felice closure updated every step, in blocks of its lanes.
+  void add_di_felice_forces(Particles& p, const DiFeliceDrag& closure, bool consistent) const;
 
   LiquidSettings s_;
   LiquidConstants constants_;
