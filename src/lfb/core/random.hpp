@@ -38,7 +38,7 @@ class CounterRng {
   }
 
   /// Standard normal deviate: the ziggurat of Marsaglia & Tsang (J. Stat. Softw. 5(8), 2000),
-  /// 128 layers, one 32-bit draw for 98.8% of the deviates (four per Philox block).
+  /// 128 layers, one 32-bit draw for 97.2% of the deviates (four per Philox block).
   double normal() {
     const auto hz = static_cast<std::int32_t>(next_u32());
     const std::uint32_t iz = static_cast<std::uint32_t>(hz) & 127u;
