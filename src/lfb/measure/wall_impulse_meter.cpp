@@ -28,10 +28,10 @@ void WallImpulseMeter::observe(const Particles& p, const WallLoads& loads, doubl
     old_to_new_.resize(n);
     for (std::size_t k = 0; k < n; ++k)
       old_to_new_[new_to_old[k]] = static_cast<std::uint32_t>(k);
-    for (Open& o : open_)
+    for (OpenRef& o : open_)
       o.slot = old_to_new_[o.slot];
     std::sort(open_.begin(), open_.end(),
-              [](const Open& a, const Open& b) { return a.slot < b.slot; });
+              [](const OpenRef& a, const OpenRef& b) { return a.slot < b.slot; });
   }
   // The step just taken spans [t − dt, t]: its impulse belongs to the interval of its middle.
   const auto sample =
@@ -44,13 +44,29 @@ void WallImpulseMeter::observe(const Particles& p, const WallLoads& loads, doubl
     const bool touching = overlap[i] > 0.0;
     const bool open = a < open_.size() && open_[a].slot == i;
     if (!touching) {
-      if (open) finish(open_[a++].contact, p.id[i], dt_s);
+      if (open) {
+        const std::uint32_t k = open_[a++].contact;
+        finish(contacts_[k], p.id[i], dt_s);
+        free_.push_back(k);
+      }
       continue;
     }
-    Contact c;
+    std::uint32_t k = 0;
     if (open) {
-      c = open_[a++].contact;
+      k = open_[a++].contact;
     } else {
+      if (free_.empty()) {
+        k = static_cast<std::uint32_t>(contacts_.size());
+        contacts_.emplace_back();
+      } else {
+        k = free_.back();
+        free_.pop_back();
+        contacts_[k] = Contact{};
+      }
+    }
+    // The contact stays where it is in the pool: only its 8-byte reference moves to next_.
+    Contact& c = contacts_[k];
+    if (!open) {
       // First overlap: the step's second half kick has already taken dt/2 F_n / m off the
       // wall-normal velocity; add it back for the impact speed.
       const double r = std::hypot(p.x[i], p.y[i]);
@@ -88,9 +104,34 @@ void WallImpulseMeter::observe(const Particles& p, const WallLoads& loads, doubl
         settle(c, true);
       }
     }
-    next_.push_back(Open{static_cast<std::uint32_t>(i), c});
+    next_.push_back(OpenRef{static_cast<std::uint32_t>(i), k});
   }
   open_.swap(next_);
+}
+
+void WallImpulseMeter::save(ArchiveWriter& out) const {
+  // The open contacts with their data, in slot order, as the pool does not keep them.
+  std::vector<Open> open;
+  open.reserve(open_.size());
+  for (const OpenRef& o : open_)
+    open.push_back(Open{o.slot, contacts_[o.contact]});
+  out.put(open);
+  out.put(tallies_);
+  out.put(total_);
+}
+
+void WallImpulseMeter::load(ArchiveReader& in) {
+  std::vector<Open> open;
+  in.get(open);
+  in.get(tallies_);
+  in.get(total_);
+  open_.clear();
+  contacts_.clear();
+  free_.clear();
+  for (const Open& o : open) {
+    open_.push_back(OpenRef{o.slot, static_cast<std::uint32_t>(contacts_.size())});
+    contacts_.push_back(o.contact);
+  }
 }
 
 void WallImpulseMeter::settle(Contact& c, bool enduring) {
@@ -112,8 +153,8 @@ void WallImpulseMeter::finish(Contact& c, std::int64_t id, double dt_s) {
 WallImpulseMeter WallImpulseMeter::settled() const {
   WallImpulseMeter m = *this;
   m.listener_ = nullptr;
-  for (Open& o : m.open_)
-    m.settle(o.contact, o.contact.enduring);
+  for (const OpenRef& o : m.open_)
+    m.settle(m.contacts_[o.contact], m.contacts_[o.contact].enduring);
   return m;
 }
 

@@ -73,16 +73,8 @@ class WallImpulseMeter {
   }
   std::uint64_t collisions_total() const { return total_; }
   const WallImpulseMeterSettings& settings() const { return s_; }
-  void save(ArchiveWriter& out) const {
-    out.put(open_);
-    out.put(tallies_);
-    out.put(total_);
-  }
-  void load(ArchiveReader& in) {
-    in.get(open_);
-    in.get(tallies_);
-    in.get(total_);
-  }
+  void save(ArchiveWriter& out) const;
+  void load(ArchiveReader& in);
 
  private:
   // Impulse of a contact not yet known to be collisional or enduring, by (sample, slab).
@@ -108,12 +100,19 @@ class WallImpulseMeter {
   std::size_t bins_;
   // The open contacts only, by ascending slot of the particle store: a few per cent of a large
   // bed touches the side wall, and a contact per particle (176 bytes) was two thirds of lfb's
-  // memory at N = 1,000,000 and a cache line read per particle and step.
-  struct Open {
+  // memory at N = 1,000,000 and a cache line read per particle and step. The contacts sit in a
+  // pool and the slot-ordered list refers to them, so that a step moves 8 bytes per open
+  // contact, not the contact (a third of a settled 2000-particle bed leans on the side wall).
+  struct Open {  // a contact with its slot: the checkpoint's form
     std::uint32_t slot = 0;
     Contact contact;
   };
-  std::vector<Open> open_, next_;
+  struct OpenRef {
+    std::uint32_t slot = 0, contact = 0;  // contact: index into contacts_
+  };
+  std::vector<OpenRef> open_, next_;
+  std::vector<Contact> contacts_;          // the pool
+  std::vector<std::uint32_t> free_;        // pool entries of finished contacts
   std::vector<std::uint32_t> old_to_new_;  // scratch for a re-sort
   std::vector<Tally> tallies_;             // sample-major
   std::uint64_t total_ = 0;
