@@ -9,16 +9,21 @@
 
 #include "lfb/fluid/drag.hpp"
 
+// Elsewhere (clang, another C library) the loop stays scalar: clang would warn that the simd
+// loop it was asked for cannot be vectorized; each lane is computed on its own either way.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__GLIBC__)
 extern "C" double exp(double) noexcept __attribute__((__simd__("notinbranch")));
 extern "C" double log10(double) noexcept __attribute__((__simd__("notinbranch")));
+#define LFB_LANES_SIMD _Pragma("omp simd")
+#else
+#define LFB_LANES_SIMD
 #endif
 
 namespace lfb {
 
 void DiFeliceDrag::force_lanes(Lanes& l) const {
   const double rho = liquid_density_kg_m3, mu = viscosity_pa_s;
-#pragma omp simd
+  LFB_LANES_SIMD
   for (std::size_t k = 0; k < kLanes; ++k) {
     // force(), lane by lane; a lane without slip computes with Re = 1 and keeps zero.
     const double wx = l.wx[k], wy = l.wy[k], wz = l.wz[k], d = l.diameter_m[k];
