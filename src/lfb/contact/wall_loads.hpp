@@ -37,9 +37,11 @@ struct WallLoads {
     for (auto* a : {&bottom_n, &lid_n, &side_n, &side_overlap_m})
       in.get(*a);
     touched.assign(side_n.size(), 0);
-    for (std::size_t i = 0; i < touched.size(); ++i)
-      touched[i] =
+    for (std::size_t i = 0; i < touched.size(); ++i) {
+      const bool any =
           bottom_n[i] != 0.0 || lid_n[i] != 0.0 || side_n[i] != 0.0 || side_overlap_m[i] != 0.0;
+      touched[i] = any ? 1 : 0;
+    }
   }
 };
 
