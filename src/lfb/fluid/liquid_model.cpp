@@ -168,10 +168,7 @@ void LiquidModel::add_forces(Particles& p) const {
     }
     parallel_for(n, [&](std::size_t i) {
       // Eq. 8: the Archimedes part of F_gb, ρ_L V_i g with each particle's own volume.
-      if (s_.buoyancy_on) {
-        const double r = p.radius[i];
-        p.fz[i] += buoyancy_per_volume_ * (4.0 / 3.0 * std::numbers::pi) * r * r * r;
-      }
+      if (s_.buoyancy_on) p.fz[i] += buoyancy_n(p.radius[i]);
       if (!s_.drag_on) return;
       const double eps = liquid_fraction(i);
       const Vec3 w = slip(p, i, eps);
@@ -216,10 +213,7 @@ void LiquidModel::add_di_felice_forces(Particles& p, const DiFeliceDrag& closure
                    const std::size_t i = i0 + k;
                    Vec3 f{l.fx[k], l.fy[k], l.fz[k]};
                    if (consistent) f *= 1.0 / eps[k];
-                   if (s_.buoyancy_on) {  // Eq. 8, as in add_forces
-                     const double r = p.radius[i];
-                     p.fz[i] += buoyancy_per_volume_ * (4.0 / 3.0 * std::numbers::pi) * r * r * r;
-                   }
+                   if (s_.buoyancy_on) p.fz[i] += buoyancy_n(p.radius[i]);  // Eq. 8
                    p.fx[i] += f.x;
                    p.fy[i] += f.y;
                    p.fz[i] += f.z;

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -109,6 +110,10 @@ class LiquidModel {
   LiquidSettings s_;
   LiquidConstants constants_;
   double buoyancy_per_volume_ = 0.0;  // ρ_L g [N/m³], upward
+  /// The Archimedes part of Eq. 8 on a sphere of the given radius [N], upward.
+  double buoyancy_n(double radius_m) const {
+    return buoyancy_per_volume_ * (4.0 / 3.0 * std::numbers::pi) * radius_m * radius_m * radius_m;
+  }
   double diameter_m_ = 0.0;
   std::uint64_t seed_;
   AxialCells cells_;
