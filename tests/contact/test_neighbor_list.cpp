@@ -133,4 +133,23 @@ TEST(NeighborList, BuildSortsParticlesByCellAndReportsThePermutation) {
     EXPECT_EQ(perm[k], k);
 }
 
+// A bed wider than it is tall is sorted across its width (x slowest), so that a particle's
+// partners lie within three thin x-slabs of the store, not within three whole z-layers.
+TEST(NeighborList, SortsAWideShallowBedInSlabsAcrossItsWidth) {
+  const Column column{0.3, 0.05};
+  Particles p = insert_random(column, {3000, 0.004, 2500.0, 7});
+  NeighborList nl(column, 0.001, 0.004);
+  std::vector<std::uint32_t> perm;
+  nl.build(p, perm);
+  const double slab = 0.3 / std::floor(0.3 / 0.005);  // cells at least d + skin wide
+  for (std::size_t k = 1; k < p.size(); ++k)
+    ASSERT_GE(p.x[k], p.x[k - 1] - slab) << k;
+  // Within a slab the store runs through the z-columns of cells, y then z.
+  std::size_t partners_far = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t j : nl.of(i))
+      partners_far += std::abs(static_cast<double>(j) - static_cast<double>(i)) > 400.0;
+  EXPECT_EQ(partners_far, 0u) << "3000 particles in 60 slabs: a partner is at most 2 slabs away";
+}
+
 }  // namespace lfb

@@ -19,6 +19,15 @@ NeighborList::NeighborList(const Column& column, double skin_m, double max_diame
     grid_.n[a] = std::max(1, static_cast<int>(std::floor(extent[a] / cutoff)));
     grid_.inv_width[a] = grid_.n[a] / extent[a];
   }
+  // The axis with the most cells varies slowest (ties: z). A particle's partners then lie within
+  // three slabs across that axis, the smallest window of the store that the force loop sweeps:
+  // a z-layer of a tall narrow column, an x-slab of a wide shallow bed (at N = 1e6 in a 2.85 m
+  // column 0.2 m tall, 3 x 23 x 323 cells instead of 3 x 323 x 323).
+  if (grid_.n[0] > grid_.n[2] && grid_.n[0] >= grid_.n[1]) {
+    grid_.slow = 0;
+    grid_.mid = 1;
+    grid_.fast = 2;
+  }
 }
 
 std::uint32_t NeighborList::cell_of(double x, double y, double z) const {
@@ -30,8 +39,9 @@ std::uint32_t NeighborList::cell_of(double x, double y, double z) const {
     const double f = (v[a] - grid_.lo[a]) * grid_.inv_width[a];
     c[a] = f <= 0.0 ? 0 : std::min(grid_.n[a] - 1, static_cast<int>(f));
   }
+  const Grid& g = grid_;
   return static_cast<std::uint32_t>(
-      (static_cast<std::size_t>(c[2]) * grid_.n[1] + c[1]) * grid_.n[0] + c[0]);
+      (static_cast<std::size_t>(c[g.slow]) * g.n[g.mid] + c[g.mid]) * g.n[g.fast] + c[g.fast]);
 }
 
 void NeighborList::build(Particles& p, std::vector<std::uint32_t>& new_to_old) {
@@ -60,18 +70,19 @@ void NeighborList::build(Particles& p, std::vector<std::uint32_t>& new_to_old) {
 void NeighborList::fill_lists(const Particles& p) {
   // Requires the store sorted by cell, with cell_start_ and cell_of_particle_ matching it.
   const std::size_t n = p.size();
-  const int nx = grid_.n[0], ny = grid_.n[1], nz = grid_.n[2];
+  // nf, nm, ns: cells along the fast, middle and slow axes of the cell index.
+  const int nf = grid_.n[grid_.fast], nm = grid_.n[grid_.mid], ns = grid_.n[grid_.slow];
   auto for_each_candidate = [&](std::size_t i, auto&& visit) {
     const std::uint32_t c = cell_of_particle_[i];
-    const int cx = static_cast<int>(c % nx), cy = static_cast<int>((c / nx) % ny),
-              cz = static_cast<int>(c / (static_cast<std::size_t>(nx) * ny));
+    const int cf = static_cast<int>(c % nf), cm = static_cast<int>((c / nf) % nm),
+              cs = static_cast<int>(c / (static_cast<std::size_t>(nf) * nm));
     const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i] + skin_m_;
-    for (int iz = std::max(0, cz - 1); iz <= std::min(nz - 1, cz + 1); ++iz)
-      for (int iy = std::max(0, cy - 1); iy <= std::min(ny - 1, cy + 1); ++iy) {
-        const std::size_t row = (static_cast<std::size_t>(iz) * ny + iy) * nx;
+    for (int is = std::max(0, cs - 1); is <= std::min(ns - 1, cs + 1); ++is)
+      for (int im = std::max(0, cm - 1); im <= std::min(nm - 1, cm + 1); ++im) {
+        const std::size_t row = (static_cast<std::size_t>(is) * nm + im) * nf;
         // Cells of one row are contiguous in the sorted store: one range per row.
-        const std::uint32_t begin = cell_start_[row + std::max(0, cx - 1)];
-        const std::uint32_t end = cell_start_[row + std::min(nx - 1, cx + 1) + 1];
+        const std::uint32_t begin = cell_start_[row + std::max(0, cf - 1)];
+        const std::uint32_t end = cell_start_[row + std::min(nf - 1, cf + 1) + 1];
         for (std::uint32_t j = begin; j < end; ++j) {
           if (j == i) continue;
           const double dx = p.x[j] - xi, dy = p.y[j] - yi, dz = p.z[j] - zi;

@@ -54,6 +54,8 @@ class NeighborList {
     double lo[3] = {0, 0, 0};
     double inv_width[3] = {1, 1, 1};
     int n[3] = {1, 1, 1};
+    // The axes from the fastest-varying cell index to the slowest (see the constructor).
+    int fast = 0, mid = 1, slow = 2;
     std::size_t cells() const { return static_cast<std::size_t>(n[0]) * n[1] * n[2]; }
   };
   std::uint32_t cell_of(double x, double y, double z) const;
