@@ -31,6 +31,7 @@ void BM_SettledBedStep(benchmark::State& state) {
   for (int s = 0; s < 20; ++s)
     sim.step();  // warm the caches and the lists
   const std::uint64_t builds0 = sim.neighbor_list().builds();
+  const std::uint64_t checks0 = sim.neighbor_list().displacement_checks();
   for (auto _ : state)
     sim.step();
   const double steps = static_cast<double>(state.iterations());
@@ -40,6 +41,9 @@ void BM_SettledBedStep(benchmark::State& state) {
       benchmark::Counter(steps * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["threads"] = threads;
   state.counters["builds"] = static_cast<double>(sim.neighbor_list().builds() - builds0);
+  // Steps that read the list's reference positions (NeighborList::needs_rebuild), per step.
+  state.counters["reference_reads"] =
+      static_cast<double>(sim.neighbor_list().displacement_checks() - checks0) / steps;
   state.counters["neighbors_per_particle"] =
       static_cast<double>(sim.neighbor_list().pair_entries()) / static_cast<double>(n);
 }

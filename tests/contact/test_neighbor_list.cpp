@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <utility>
 
@@ -111,6 +112,47 @@ TEST(NeighborList, StaysCompleteUntilHalfTheSkinIsUsed) {
   for (const auto& pair : brute_force(p, 0.0))
     EXPECT_TRUE(in_list.count(pair)) << "missed a contact";
   EXPECT_TRUE(nl.is_stale(0.2501 * skin * skin));
+}
+
+// The drift bound changes when the reference positions are read, never the decision: step by
+// step, needs_rebuild() says what is_stale() of the exact largest displacement says, while most
+// steps read nothing. The particles random-walk with steps of changing size, each step bounded
+// by what add_drift() is told; one walks straight at 0.9 of the bound, so the bound runs ahead
+// of it and the first readings find the list still good.
+TEST(NeighborList, RebuildsAtTheStepTheExactDisplacementSaysWhileRarelyReadingIt) {
+  const Column column{0.04, 0.06};
+  Particles p = packed_bed(column, 0.008);
+  const double skin = 0.0008;
+  NeighborList nl(column, skin, 0.008);
+  std::vector<std::uint32_t> perm;
+  nl.build(p, perm);
+  const Particles ref = p;
+  CounterRng rng(5, RandomPurpose::test, 0, 0);
+  int rebuilds = 0, steps = 0;
+  for (; steps < 20000 && rebuilds == 0; ++steps) {
+    const double max_step = 2e-6 * (1.0 + rng.uniform());  // bound on this step's moves [m]
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      double dx = rng.normal(), dy = rng.normal(), dz = rng.normal();
+      if (i == 7) dx = 1.0, dy = dz = 0.0;  // straight along x
+      const double s =
+          (i == 7 ? 0.9 : rng.uniform()) * max_step / std::sqrt(dx * dx + dy * dy + dz * dz);
+      p.x[i] += s * dx, p.y[i] += s * dy, p.z[i] += s * dz;
+    }
+    nl.add_drift(max_step);
+    double max_d2 = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double dx = p.x[i] - ref.x[i], dy = p.y[i] - ref.y[i], dz = p.z[i] - ref.z[i];
+      max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
+    }
+    const bool rebuild = nl.needs_rebuild(p);
+    ASSERT_EQ(rebuild, nl.is_stale(max_d2)) << "step " << steps;
+    rebuilds += rebuild;
+  }
+  EXPECT_EQ(rebuilds, 1) << "half the skin is 400 um, reached by the straight walker";
+  EXPECT_GT(nl.displacement_checks(), 1u) << "the bound ran ahead: readings that found it good";
+  EXPECT_LT(nl.displacement_checks(), static_cast<std::uint64_t>(steps) / 10) << steps;
+  std::printf("rebuild after %d steps, %llu of them read the reference positions\n", steps,
+              static_cast<unsigned long long>(nl.displacement_checks()));
 }
 
 TEST(NeighborList, BuildSortsParticlesByCellAndReportsThePermutation) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "lfb/core/parallel.hpp"
@@ -9,7 +10,10 @@
 namespace lfb {
 
 NeighborList::NeighborList(const Column& column, double skin_m, double max_diameter_m)
-    : skin_m_(skin_m) {
+    : skin_m_(skin_m),
+      // x + dt v rounds by at most half an ulp of a coordinate (|x| < D + H within the column),
+      // the product dt v by half an ulp of itself: 1e-14 of the extent is some twenty ulps.
+      rounding_m_(1e-14 * (column.diameter_m + column.height_m + 1.0)) {
   // Cells at least one cutoff wide, so all partners of a particle lie in its 27 cells.
   const double cutoff = max_diameter_m + skin_m;
   const double lo[3] = {-column.radius_m(), -column.radius_m(), 0.0};
@@ -106,7 +110,21 @@ void NeighborList::fill_lists(const Particles& p) {
   x_ref_.assign(p.x.begin(), p.x.end());
   y_ref_.assign(p.y.begin(), p.y.end());
   z_ref_.assign(p.z.begin(), p.z.end());
+  displacement_bound_m_ = 0.0;
   ++builds_;
+}
+
+bool NeighborList::needs_rebuild(const Particles& p) {
+  // The margin covers the rounding of d² against (skin/2)² in is_stale.
+  if (displacement_bound_m_ < 0.5 * skin_m_ * (1.0 - 1e-9)) return false;
+  ++displacement_checks_;
+  const double *xr = x_ref_.data(), *yr = y_ref_.data(), *zr = z_ref_.data();
+  const double max_d2 = parallel_max(p.size(), [&](std::size_t i) {
+    const double dx = p.x[i] - xr[i], dy = p.y[i] - yr[i], dz = p.z[i] - zr[i];
+    return dx * dx + dy * dy + dz * dz;
+  });
+  displacement_bound_m_ = std::sqrt(max_d2) * (1.0 + 1e-12) + rounding_m_;
+  return is_stale(max_d2);
 }
 
 void NeighborList::save(ArchiveWriter& out) const {
@@ -123,6 +141,8 @@ void NeighborList::load(ArchiveReader& in) {
   for (auto* a : {&x_ref_, &y_ref_, &z_ref_})
     in.get(*a);
   in.get(builds_);
+  // Not in the checkpoint: the first step after a resume reads the reference positions.
+  displacement_bound_m_ = std::numeric_limits<double>::infinity();
   if (cell_start_.size() != grid_.cells() + 1)
     in.fail("the neighbour grid does not match the case");
 }

@@ -32,6 +32,18 @@ class NeighborList {
     return max_displacement2_m2 > 0.25 * skin_m_ * skin_m_;
   }
 
+  /// A drift has moved every particle by at most `max_step_m` (dt times the largest speed).
+  void add_drift(double max_step_m) {
+    displacement_bound_m_ += max_step_m * (1.0 + 1e-12) + rounding_m_;
+  }
+  /// is_stale() of the largest displacement since the build, the same decision at every step;
+  /// but the reference positions are read only when the drifts since the last reading could
+  /// have taken some particle half the skin away (the bound of add_drift): a few steps before
+  /// each rebuild instead of every step, 24 bytes per particle-step less to stream.
+  bool needs_rebuild(const Particles& p);
+  /// How often needs_rebuild() has read the reference positions (for tests and benchmarks).
+  std::uint64_t displacement_checks() const { return displacement_checks_; }
+
   std::span<const std::uint32_t> of(std::size_t i) const {
     return {neighbors_.data() + offsets_[i], neighbors_.data() + offsets_[i + 1]};
   }
@@ -69,6 +81,11 @@ class NeighborList {
   std::vector<std::uint32_t> neighbors_;
   std::vector<double> x_ref_, y_ref_, z_ref_;
   std::uint64_t builds_ = 0;
+  // Upper bound on the largest displacement since the build (0 after a build, unknown after a
+  // load), and the bound on the rounding of one drift of a coordinate within the column.
+  double displacement_bound_m_ = 0.0;
+  double rounding_m_ = 0.0;
+  std::uint64_t displacement_checks_ = 0;
 };
 
 }  // namespace lfb

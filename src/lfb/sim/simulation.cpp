@@ -133,7 +133,6 @@ void Simulation::compute_forces() {
 void Simulation::step() {
   const std::size_t n = p_.size();
   const double half = 0.5 * dt_;
-  const double *xr = nl_.x_ref().data(), *yr = nl_.y_ref().data(), *zr = nl_.z_ref().data();
   // Eq. 9: s(t+Δt) = s + v Δt + ½ a Δt², as a half kick followed by a drift. The last step's
   // second half kick, still owed unless something read the velocities since, goes in the same
   // pass: one sweep over the state instead of two, and the same arithmetic as two sweeps.
@@ -156,18 +155,18 @@ void Simulation::step() {
       p_.x[i] += dt_ * vx;
       p_.y[i] += dt_ * vy;
       p_.z[i] += dt_ * vz;
-      const double dx = p_.x[i] - xr[i], dy = p_.y[i] - yr[i], dz = p_.z[i] - zr[i];
-      return dx * dx + dy * dy + dz * dz;
+      return vx * vx + vy * vy + vz * vz;
     });
   };
-  const double max_d2 =
+  const double max_v2 =
       kick_owed_ ? (equal_spheres_ ? kick_and_drift(std::true_type{}, std::true_type{})
                                    : kick_and_drift(std::true_type{}, std::false_type{}))
                  : (equal_spheres_ ? kick_and_drift(std::false_type{}, std::true_type{})
                                    : kick_and_drift(std::false_type{}, std::false_type{}));
   if (rotation_) half_kick_rotation(kick_owed_ ? 2 : 1);
   kick_owed_ = false;
-  reordered_ = nl_.is_stale(max_d2);
+  nl_.add_drift(dt_ * std::sqrt(max_v2));
+  reordered_ = nl_.needs_rebuild(p_);
   if (reordered_) {
     rebuild_neighbors();
     loads_.reorder(permutation_);
