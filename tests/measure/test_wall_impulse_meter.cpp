@@ -21,6 +21,7 @@ struct Pressed {
   void touch(double force) {
     loads.side_overlap_m[0] = force > 0.0 ? 1e-6 : 0.0;
     loads.side_n[0] = force;
+    loads.touched[0] = force > 0.0 ? 1 : 0;
   }
 };
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace lfb {
 
@@ -40,8 +41,17 @@ void WallImpulseMeter::observe(const Particles& p, const WallLoads& loads, doubl
   next_.clear();
   std::size_t a = 0;
   const double* overlap = loads.side_overlap_m.data();
+  const std::uint8_t* touched = loads.touched.data();
   for (std::size_t i = 0; i < n; ++i) {
-    const bool touching = overlap[i] > 0.0;
+    // Most particles touch no wall: runs of them with no open contact are passed over eight
+    // flags at a time (a zero flag means zero loads), one byte read per particle, not eight.
+    const std::size_t next_open = a < open_.size() ? open_[a].slot : n;
+    for (std::uint64_t word = 0; i + 8 <= next_open; i += 8) {
+      std::memcpy(&word, touched + i, sizeof word);
+      if (word != 0) break;
+    }
+    if (i >= n) break;
+    const bool touching = touched[i] != 0 && overlap[i] > 0.0;
     const bool open = a < open_.size() && open_[a].slot == i;
     if (!touching) {
       if (open) {

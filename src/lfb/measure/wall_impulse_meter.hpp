@@ -54,7 +54,8 @@ class WallImpulseMeter {
   /// Call after every step. new_to_old: the permutation of the particle store when it was
   /// re-sorted during this step (empty otherwise); the meter's per-particle state follows it.
   /// velocity_lag_s: how far p's velocities are behind time_s, v(t) = v + lag f / m
-  /// (Simulation::particles_as_stepped).
+  /// (Simulation::particles_as_stepped). loads.touched must flag every particle with a load
+  /// (the force loop keeps it so); the meter looks at the others' loads no further.
   void observe(const Particles& p, const WallLoads& loads, double time_s, double dt_s,
                std::span<const std::uint32_t> new_to_old, double velocity_lag_s = 0.0);
   /// Called for every finished collision (e.g. to write collisions.csv).
