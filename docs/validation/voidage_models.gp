@@ -14,5 +14,6 @@ plot "voidage_models.dat" index 0 using 1:2:3 with yerrorlines pt 7 lw 1.5 title
      "voidage_models.dat" index 2 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "axial kernel 1d", \
      "voidage_models.dat" index 3 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "axial kernel 2d", \
      "voidage_models.dat" index 4 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "own cell", \
-     "voidage_models.dat" index 5 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "particle kernel 2d", 1 with lines lc rgb "black" dt 2 notitle
+     "voidage_models.dat" index 5 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "particle kernel 2d", \
+     "voidage_models.dat" index 6 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "ring cells", 1 with lines lc rgb "black" dt 2 notitle
 set output

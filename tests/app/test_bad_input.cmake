@@ -31,6 +31,7 @@ set(cases
   "no particle file|particles.file|${WORK}/no_file.toml"
   "output interval under a step|output.interval_s|--set,output.interval_s=1e-7"
   "particle kernel of zero width|liquid.voidage_sigma_m|--set,liquid.voidage=\"particle_kernel\",--set,liquid.voidage_sigma_m=0"
+  "rings thinner than half a particle|liquid.voidage_rings|--set,liquid.voidage=\"ring_cells\",--set,liquid.voidage_rings=3"
   "broken TOML|broken.toml|${WORK}/broken.toml"
   "negative seed|seed|--set,seed=-3"
   "sample interval under a step|measure.sample_interval_s|--set,measure.sample_interval_s=1e-9"

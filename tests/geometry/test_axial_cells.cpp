@@ -109,4 +109,73 @@ TEST(ParticleKernelVoidage, SeesTheBulkFractionAndCorrectsForTheWalls) {
       bulk, mean, wall, core);
 }
 
+// Ring cells: the (ring, slab) cells hold the whole solid volume N V_p, spheres pressed
+// through the bottom, the lid and the side wall included; a sphere on the axis lies wholly in the
+// inner ring, and one against the wall splits as an independent fine integration says.
+TEST(RingCellsVoidage, CellsHoldTheWholeSolidVolume) {
+  const Column column{0.04, 0.1};
+  Particles p = insert_random(column, {120, 0.008, 2500, 3});
+  p.z[0] = 0.001;                    // through the bottom
+  p.z[2] = column.height_m - 0.002;  // through the lid
+  p.x[1] = 0.0175, p.y[1] = 0.0;     // 1.5 mm through the side wall
+  AxialCells cells(column, 0.012);
+  cells.update(p);
+  RingCellsVoidage rings(column, 2, 0.008);
+  std::vector<double> seen;
+  rings.update(p, cells, seen);
+  double sum = 0.0;
+  for (int k = 0; k < 2; ++k)
+    for (std::size_t j = 0; j < cells.count(); ++j)
+      sum += rings.solid_volume_m3(k, j);
+  const double expected = 120 * std::numbers::pi / 6 * std::pow(0.008, 3);
+  EXPECT_NEAR(sum, expected, 1e-12 * expected);
+  ASSERT_EQ(seen.size(), p.size());
+}
+
+TEST(RingCellsVoidage, SplitsASphereBetweenRingsAsItsVolumeLies) {
+  const Column column{0.04, 0.048};
+  const double a = 0.004, v = 4.0 / 3.0 * std::numbers::pi * a * a * a;
+  const double boundary = 0.02 / std::sqrt(2.0);  // two equal-area rings
+  AxialCells cells(column, 0.012);
+  RingCellsVoidage rings(column, 2, 0.0);
+  EXPECT_EQ(rings.ring_of(boundary - 1e-9), 0);
+  EXPECT_EQ(rings.ring_of(boundary + 1e-9), 1);
+  EXPECT_NEAR(RingCellsVoidage::thinnest_ring_m(0.02, 2), 0.02 - boundary, 1e-15);
+  std::vector<double> seen;
+  for (double r_c : {0.0, 0.012, 0.016}) {
+    Particles p;
+    p.add(0, {r_c, 0, 0.018}, {}, 2 * a, 2500);
+    cells.update(p);
+    rings.update(p, cells, seen);
+    // The outer ring's share by a fine midpoint rule over the sphere (200 points per diameter).
+    const int m = 200;
+    double outside = 0.0, inside = 0.0;
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j)
+        for (int k = 0; k < m; ++k) {
+          const double x = (2.0 * i + 1 - m) / m, y = (2.0 * j + 1 - m) / m,
+                       z = (2.0 * k + 1 - m) / m;
+          if (x * x + y * y + z * z > 1.0) continue;
+          (std::hypot(r_c + a * x, a * y) >= boundary ? outside : inside) += 1.0;
+        }
+    const double share = outside / (outside + inside);
+    double outer = 0.0;
+    for (std::size_t j = 0; j < cells.count(); ++j)
+      outer += rings.solid_volume_m3(1, j);
+    EXPECT_NEAR(outer / v, share, 0.015) << "centre at r = " << r_c;
+    if (r_c == 0.0) {
+      EXPECT_EQ(outer, 0.0);
+    }
+    // The particle sees its ring's solid fraction at its height (unsmoothed: σ = 0, at the
+    // centre of the slab 12-24 mm, which holds the whole sphere).
+    const double ring_volume = std::numbers::pi * 0.02 * 0.02 / 2 * 0.012;
+    const int own = rings.ring_of(r_c);
+    double own_volume = 0.0;
+    for (std::size_t j = 0; j < cells.count(); ++j)
+      own_volume += rings.solid_volume_m3(own, j);
+    EXPECT_NEAR(seen[0], own_volume / ring_volume, 1e-12 * own_volume / ring_volume)
+        << "centre at r = " << r_c;
+  }
+}
+
 }  // namespace lfb

@@ -76,6 +76,9 @@ LiquidModel::LiquidModel(const LiquidSettings& s, const Column& column, double d
     case VoidageChoice::particle_kernel:
       voidage_ = std::make_unique<ParticleKernelVoidage>(column, s.voidage_sigma_m);
       break;
+    case VoidageChoice::ring_cells:
+      voidage_ = std::make_unique<RingCellsVoidage>(column, s.voidage_rings, s.voidage_sigma_m);
+      break;
   }
 }
 

@@ -27,7 +27,7 @@ enum class DragClosure { di_felice, wen_yu, beetstra, tang };
 enum class BuoyancyDragFormulation { consistent, paper_literal };
 /// The time structure of u' (physics.md §3, §9).
 enum class FluctuationProcess { ornstein_uhlenbeck, redraw, off };
-enum class VoidageChoice { own_cell, axial_kernel, particle_kernel };
+enum class VoidageChoice { own_cell, axial_kernel, particle_kernel, ring_cells };
 /// When the drag's coefficient follows the slip (physics.md §3): `every_step` (lfb's default) or,
 /// the paper's wording, once per updating interval (the force then scales as |w| w in between).
 enum class DragCoefficientUpdate { every_step, interval };
@@ -49,6 +49,7 @@ struct LiquidSettings {
   double cell_height_m = 0.012;
   VoidageChoice voidage = VoidageChoice::particle_kernel;  // see ARCHITECTURE.md, issue 3
   double voidage_sigma_m = 0.008;      // σ_ε of the axial kernel, σ₃ of the 3-D kernel (1 d)
+  int voidage_rings = 2;               // equal-area rings of the ring cells
   double turbulence_length_m = 0.008;  // l of Eq. 13 (d)
   DurisDenominator duris_denominator = DurisDenominator::terminal_velocity;
   AnisotropyReading anisotropy = AnisotropyReading::three_dimensional_total;

@@ -156,4 +156,65 @@ void ParticleKernelVoidage::update(const Particles& p, const AxialCells& /*cells
   });
 }
 
+RingCellsVoidage::RingCellsVoidage(const Column& column, int rings, double sigma_m)
+    : radius_m_(column.radius_m()), rings_(std::max(1, rings)), sigma_m_(sigma_m) {
+  const double R2 = radius_m_ * radius_m_;
+  for (int k = 1; k < rings_; ++k)
+    bound2_.push_back(R2 * k / rings_);
+  // The centres of a cubic lattice of kLatticePoints per diameter that lie in the unit ball.
+  const int m = kLatticePoints;
+  for (int a = 0; a < m; ++a)
+    for (int b = 0; b < m; ++b)
+      for (int c = 0; c < m; ++c) {
+        const double x = (2.0 * a + 1.0) / m - 1.0, y = (2.0 * b + 1.0) / m - 1.0,
+                     z = (2.0 * c + 1.0) / m - 1.0;
+        if (x * x + y * y + z * z > 1.0) continue;
+        px_.push_back(x);
+        py_.push_back(y);
+        pz_.push_back(z);
+      }
+}
+
+double RingCellsVoidage::thinnest_ring_m(double radius_m, int rings) {
+  return radius_m * (1.0 - std::sqrt((rings - 1.0) / rings));
+}
+
+int RingCellsVoidage::ring_of(double r_m) const {
+  const double r2 = r_m * r_m;
+  int k = 0;
+  while (k < rings_ - 1 && r2 >= bound2_[static_cast<std::size_t>(k)])
+    ++k;
+  return k;
+}
+
+void RingCellsVoidage::update(const Particles& p, const AxialCells& cells,
+                              std::vector<double>& seen) {
+  cells_ = cells.count();
+  const double h = cells.cell_height_m();
+  volume_.assign(static_cast<std::size_t>(rings_) * cells_, 0.0);
+  const std::size_t points = px_.size();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double a = p.radius[i];
+    const double share = 4.0 / 3.0 * std::numbers::pi * a * a * a / static_cast<double>(points);
+    for (std::size_t q = 0; q < points; ++q) {
+      const double x = p.x[i] + a * px_[q], y = p.y[i] + a * py_[q], z = p.z[i] + a * pz_[q];
+      const double f = z / h;
+      const std::size_t cell = f <= 0.0 ? 0 : std::min(cells_ - 1, static_cast<std::size_t>(f));
+      volume_[static_cast<std::size_t>(ring_of(std::hypot(x, y))) * cells_ + cell] += share;
+    }
+  }
+  smoothed_.resize(static_cast<std::size_t>(rings_));
+  const double ring_area = std::numbers::pi * radius_m_ * radius_m_ / rings_;
+  for (int k = 0; k < rings_; ++k) {
+    std::vector<double> profile(cells_);
+    for (std::size_t j = 0; j < cells_; ++j)
+      profile[j] = solid_volume_m3(k, j) / (ring_area * h);
+    smoothed_[static_cast<std::size_t>(k)] = AxialKernelVoidage::smooth(profile, h, sigma_m_);
+  }
+  seen.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    seen[i] = AxialKernelVoidage::interpolate(
+        smoothed_[static_cast<std::size_t>(ring_of(std::hypot(p.x[i], p.y[i])))], h, p.z[i]);
+}
+
 }  // namespace lfb

@@ -7,7 +7,9 @@
 //    σ_ε (reflected at the bottom and the lid), interpolated linearly to the particle's height
 //    (lfb's default, σ_ε = 1 d);
 //  - ParticleKernelVoidage: a 3-D Gaussian (σ₃, truncated at 3σ₃) over the other particles,
-//    normalised by the part of the kernel inside the column.
+//    normalised by the part of the kernel inside the column;
+//  - RingCellsVoidage: the axial cells cut into equal-area rings (radially resolved cells,
+//    issue 6), each ring's profile smoothed along z as the axial kernel does.
 
 #include <memory>
 #include <string>
@@ -69,6 +71,43 @@ class ParticleKernelVoidage final : public VoidageModel {
   double sigma_m_;
   int table_nr_ = 0, table_nz_ = 0;
   std::vector<double> table_;  // inside fraction on (r, distance to the nearer end) nodes
+};
+
+/// Radially resolved cells: every axial cell cut into `rings` rings of equal area (boundaries at
+/// R √(k / rings)). A sphere's volume is split between the (ring, slab) cells by a fixed
+/// quadrature of its ball (kBallPoints equal-weight lattice points: the total is exact, the split
+/// good to about a percent of V_p); the part of a sphere pressed through a wall counts in the
+/// outermost ring or the end cell. Each ring's profile is smoothed along z by the Gaussian of
+/// AxialKernelVoidage (σ_ε; 0: none) and a particle sees its centre's ring at its height.
+class RingCellsVoidage final : public VoidageModel {
+ public:
+  RingCellsVoidage(const Column& column, int rings, double sigma_m);
+  void update(const Particles& p, const AxialCells& cells, std::vector<double>& seen) override;
+  std::string name() const override { return "ring_cells"; }
+  int rings() const { return rings_; }
+  int ring_of(double r_m) const;
+  /// Solid volume of (ring k, axial cell j) at the last update [m³].
+  double solid_volume_m3(int ring, std::size_t cell) const {
+    return volume_[static_cast<std::size_t>(ring) * cells_ + cell];
+  }
+  /// The smoothed solid fraction of ring k at the cell centres of the last update.
+  const std::vector<double>& smoothed(int ring) const {
+    return smoothed_[static_cast<std::size_t>(ring)];
+  }
+  /// Width of the thinnest (outermost) ring of `rings` in a column of radius R [m].
+  static double thinnest_ring_m(double radius_m, int rings);
+
+  static constexpr int kLatticePoints = 10;  // lattice points per diameter of the ball
+
+ private:
+  double radius_m_;
+  int rings_;
+  double sigma_m_;
+  std::size_t cells_ = 0;
+  std::vector<double> bound2_;        // squared outer radius of every ring but the last
+  std::vector<double> px_, py_, pz_;  // the quadrature points in the unit ball
+  std::vector<double> volume_;        // [ring · cells + cell]
+  std::vector<std::vector<double>> smoothed_;
 };
 
 }  // namespace lfb

@@ -14,6 +14,7 @@
 #include "lfb/contact/linear_spring_dashpot.hpp"
 #include "lfb/contact/wet_restitution.hpp"
 #include "lfb/core/error.hpp"
+#include "lfb/fluid/voidage_model.hpp"
 #include "lfb/geometry/axial_cells.hpp"
 
 namespace lfb {
@@ -207,7 +208,8 @@ const std::vector<std::pair<std::string, RadialDistribution>> kRadialDistributio
 const std::vector<std::pair<std::string, VoidageChoice>> kVoidages = {
     {"own_cell", VoidageChoice::own_cell},
     {"axial_kernel", VoidageChoice::axial_kernel},
-    {"particle_kernel", VoidageChoice::particle_kernel}};
+    {"particle_kernel", VoidageChoice::particle_kernel},
+    {"ring_cells", VoidageChoice::ring_cells}};
 const std::vector<std::pair<std::string, DurisDenominator>> kDurisDenominators = {
     {"terminal_velocity", DurisDenominator::terminal_velocity},
     {"superficial_velocity", DurisDenominator::superficial_velocity}};
@@ -354,6 +356,7 @@ Case parse_case(std::string_view text, const std::string& source,
     l.cell_height_m = s.number("cell_height_m", l.cell_height_m, kPositive);
     l.voidage = pick(s, "voidage", l.voidage, kVoidages);
     l.voidage_sigma_m = s.number("voidage_sigma_m", l.voidage_sigma_m, kNonNegative);
+    l.voidage_rings = static_cast<int>(s.integer("voidage_rings", l.voidage_rings, 1, 64));
     l.turbulence_length_m = s.number("turbulence_length_m", l.turbulence_length_m, kPositive);
     l.duris_denominator = pick(s, "duris_denominator", l.duris_denominator, kDurisDenominators);
     l.anisotropy = pick(s, "anisotropy", l.anisotropy, kAnisotropies);
@@ -510,6 +513,14 @@ void validate(const Case& c) {
       throw InputError("liquid.voidage_sigma_m",
                        "the 3-D particle kernel needs a width of at least a quarter diameter (" +
                            fmt_num(0.25 * d) + " m), got " + fmt_num(l.voidage_sigma_m) + " m");
+    if (l.voidage == VoidageChoice::ring_cells &&
+        RingCellsVoidage::thinnest_ring_m(c.column.radius_m(), l.voidage_rings) < 0.5 * d)
+      throw InputError(
+          "liquid.voidage_rings",
+          std::to_string(l.voidage_rings) + " equal-area rings make the outermost " +
+              fmt_num(RingCellsVoidage::thinnest_ring_m(c.column.radius_m(), l.voidage_rings)) +
+              " m wide, under half a particle diameter (" + fmt_num(0.5 * d) +
+              " m): a ring that thin holds slivers of spheres, not particles");
     if (c.particles.density_kg_m3 <= l.density_kg_m3)
       throw InputError("particles.density_kg_m3",
                        "must exceed the liquid's density (" + fmt_num(l.density_kg_m3) +
@@ -586,7 +597,7 @@ std::string to_toml(const Case& c) {
     << "\ndrag = " << (l.drag_on ? "true" : "false")
     << "\nupdate_interval_s = " << l.update_interval_s << "\ncell_height_m = " << l.cell_height_m
     << "\nvoidage = " << str(name_of(l.voidage, kVoidages))
-    << "\nvoidage_sigma_m = " << l.voidage_sigma_m
+    << "\nvoidage_sigma_m = " << l.voidage_sigma_m << "\nvoidage_rings = " << l.voidage_rings
     << "\nturbulence_length_m = " << l.turbulence_length_m
     << "\nduris_denominator = " << str(name_of(l.duris_denominator, kDurisDenominators))
     << "\nanisotropy = " << str(name_of(l.anisotropy, kAnisotropies))
