@@ -75,10 +75,11 @@ class ParticleKernelVoidage final : public VoidageModel {
 
 /// Radially resolved cells: every axial cell cut into `rings` rings of equal area (boundaries at
 /// R √(k / rings)). A sphere's volume is split between the (ring, slab) cells by a fixed
-/// quadrature of its ball (kBallPoints equal-weight lattice points: the total is exact, the split
-/// good to about a percent of V_p); the part of a sphere pressed through a wall counts in the
-/// outermost ring or the end cell. Each ring's profile is smoothed along z by the Gaussian of
-/// AxialKernelVoidage (σ_ε; 0: none) and a particle sees its centre's ring at its height.
+/// quadrature of its ball (the 552 centres of a cubic lattice of kLatticePoints per diameter that
+/// lie in it, equal weights: the total is exact, the split good to about a percent of V_p; one
+/// update costs 552 point lookups per sphere); the part of a sphere pressed through a wall counts
+/// in the outermost ring or the end cell. Each ring's profile is smoothed along z by the Gaussian
+/// of AxialKernelVoidage (σ_ε; 0: none) and a particle sees its centre's ring at its height.
 class RingCellsVoidage final : public VoidageModel {
  public:
   RingCellsVoidage(const Column& column, int rings, double sigma_m);
