@@ -49,9 +49,6 @@ class NeighborList {
   }
   const std::vector<std::uint32_t>& offsets() const { return offsets_; }
   const std::vector<std::uint32_t>& neighbors() const { return neighbors_; }
-  const std::vector<double>& x_ref() const { return x_ref_; }
-  const std::vector<double>& y_ref() const { return y_ref_; }
-  const std::vector<double>& z_ref() const { return z_ref_; }
   double skin_m() const { return skin_m_; }
   std::uint64_t builds() const { return builds_; }
   std::size_t pair_entries() const { return neighbors_.size(); }
