@@ -85,15 +85,10 @@ class RingCellsVoidage final : public VoidageModel {
   RingCellsVoidage(const Column& column, int rings, double sigma_m);
   void update(const Particles& p, const AxialCells& cells, std::vector<double>& seen) override;
   std::string name() const override { return "ring_cells"; }
-  int rings() const { return rings_; }
   int ring_of(double r_m) const;
   /// Solid volume of (ring k, axial cell j) at the last update [m³].
   double solid_volume_m3(int ring, std::size_t cell) const {
     return volume_[static_cast<std::size_t>(ring) * cells_ + cell];
-  }
-  /// The smoothed solid fraction of ring k at the cell centres of the last update.
-  const std::vector<double>& smoothed(int ring) const {
-    return smoothed_[static_cast<std::size_t>(ring)];
   }
   /// Width of the thinnest (outermost) ring of `rings` in a column of radius R [m].
   static double thinnest_ring_m(double radius_m, int rings);
