@@ -218,7 +218,7 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
           ArchiveReader in(read_whole(path), path.string());
           std::string case_toml;
           in.get(case_toml);
-          if (case_toml != to_toml(c))
+          if (!describes_case(case_toml, c))
             in.fail("was written for another case than " + (out / "case.toml").string());
           in.get(record.source);
           auto s = std::make_unique<Simulation>(c, in);

@@ -183,7 +183,7 @@ int sweep_command(const SweepOptions& opt) {
           std::ifstream in(r.dir / "case.toml");
           std::ostringstream text;
           text << in.rdbuf();
-          if (text.str() != to_toml(r.loaded.value))
+          if (!describes_case(text.str(), r.loaded.value))
             throw InputError("--out", r.dir.string() +
                                           " holds a run of another case than this sweep's; use "
                                           "--force to run it again, or another --out");

@@ -1,6 +1,7 @@
 # lfb sweep: 2 values x 2 seeds of a small liquid case on 2 local jobs, one row per value in
 # sweep.csv and per run in runs.csv, the same as on 1 job; a finished sweep is refused without
-# --force; a run that was lost is redone alone and gives the same rows; under mpirun (when MPI is there) the same
+# --force; a run that was lost is redone alone and gives the same rows; a run directory of an
+# older lfb is reused, one of another case refused; under mpirun (when MPI is there) the same
 # sweep.csv, bit for bit (the runs do not depend on where they ran).
 include(${CMAKE_CURRENT_LIST_DIR}/helpers.cmake)
 
@@ -46,18 +47,45 @@ endif()
 # Finished: refused without --force (bad input, exit 2).
 expect_status(2 ${LFB} sweep ${WORK}/sweep.toml --out ${WORK}/local --quiet)
 
+# Runs the sweep into local again; `finished` of its runs must be skipped as already finished.
+function(sweep_again_skipping finished)
+  expect_status(0 ${LFB} sweep ${WORK}/sweep.toml --out ${WORK}/local)
+  string(REGEX MATCHALL "already finished" skipped "${last_err}")
+  list(LENGTH skipped k)
+  if(NOT k EQUAL finished)
+    message(FATAL_ERROR "expected ${finished} runs skipped as finished, saw ${k}:\n${last_err}")
+  endif()
+endfunction()
+
 # A lost run is redone alone; the result is the same.
 file(READ ${WORK}/local/sweep.csv before)
 file(REMOVE ${WORK}/local/sweep.csv ${WORK}/local/point_01/seed_4/summary.json)
-expect_status(0 ${LFB} sweep ${WORK}/sweep.toml --out ${WORK}/local)
-string(REGEX MATCHALL "already finished" skipped "${last_err}")
-list(LENGTH skipped k)
-if(NOT k EQUAL 3)
-  message(FATAL_ERROR "expected 3 runs skipped as finished, saw ${k}:\n${last_err}")
-endif()
+sweep_again_skipping(3)
 file(READ ${WORK}/local/sweep.csv after)
 if(NOT before STREQUAL after)
   message(FATAL_ERROR "the redone run changed sweep.csv:\n${before}\n---\n${after}")
+endif()
+
+# A run directory written by an lfb that knew fewer keys is still this sweep's (the key missing
+# from its case.toml takes its default); one holding another case is refused.
+file(READ ${WORK}/local/point_00/seed_4/case.toml old_case)
+string(REGEX REPLACE "\nvoidage_rings = [0-9]+\n" "\n" older_case "${old_case}")
+if(older_case STREQUAL old_case)
+  message(FATAL_ERROR "case.toml has no voidage_rings line to take out:\n${old_case}")
+endif()
+file(WRITE ${WORK}/local/point_00/seed_4/case.toml "${older_case}")
+file(REMOVE ${WORK}/local/sweep.csv)
+sweep_again_skipping(4)
+file(READ ${WORK}/local/point_00/seed_5/case.toml case_5)
+string(REPLACE "\nseed = 5\n" "\nseed = 6\n" other_case "${case_5}")
+if(other_case STREQUAL case_5)
+  message(FATAL_ERROR "case.toml has no seed line to change:\n${case_5}")
+endif()
+file(WRITE ${WORK}/local/point_00/seed_5/case.toml "${other_case}")
+file(REMOVE ${WORK}/local/sweep.csv)
+expect_status(2 ${LFB} sweep ${WORK}/sweep.toml --out ${WORK}/local --quiet)
+if(NOT last_err MATCHES "holds a run of another case")
+  message(FATAL_ERROR "no word of the other case:\n${last_err}")
 endif()
 
 # A bad value is refused before anything runs.

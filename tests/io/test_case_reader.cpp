@@ -86,6 +86,27 @@ TEST(CaseReader, ResolvedCaseReadsBackToTheSameCase) {
   EXPECT_DOUBLE_EQ(back.contact.tangential_stiffness_ratio, 2.0 / 7.0);
 }
 
+// A run directory or checkpoint written by an earlier lfb holds a case.toml without the keys
+// added since; it still describes its case (resume and sweep reuse it), another case does not.
+TEST(CaseReader, ACaseWrittenBeforeAKeyExistedStillDescribesItsCase) {
+  const Case c = parse_case("seed = 5\n[particles]\ncount = 50\n", "case.toml");
+  const std::string now = to_toml(c);
+  const std::string line = "voidage_rings = 2\n";
+  const std::size_t at = now.find(line);
+  ASSERT_NE(at, std::string::npos) << now;
+  const std::string before_the_key = now.substr(0, at) + now.substr(at + line.size());
+  EXPECT_TRUE(describes_case(now, c));
+  EXPECT_TRUE(describes_case(before_the_key, c));
+
+  Case rings = c;
+  rings.liquid.voidage_rings = 3;
+  EXPECT_FALSE(describes_case(before_the_key, rings)) << "the missing key means its default, 2";
+  Case seed = c;
+  seed.seed = 6;
+  EXPECT_FALSE(describes_case(now, seed));
+  EXPECT_FALSE(describes_case(now + "[nonsense]\nkey = 1\n", c)) << "unreadable: not this case";
+}
+
 // Wet restitution takes the liquid's viscosity and the linear law; its strongest damping (the
 // slowest impacts, ζ ≈ 16) must be resolved by the time step.
 TEST(CaseReader, WetRestitutionNeedsTheLiquidTheLinearLawAndAShortEnoughStep) {

@@ -546,6 +546,14 @@ void validate(const Case& c) {
                      "must be at least one time step (" + fmt_num(c.time.time_step_s) + " s)");
 }
 
+bool describes_case(std::string_view case_toml, const Case& c) {
+  try {
+    return to_toml(parse_case(case_toml, "case.toml")) == to_toml(c);
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
 std::string to_toml(const Case& c) {
   std::ostringstream o;
   o.precision(17);

@@ -25,6 +25,12 @@ Case read_case_file(const std::filesystem::path& path,
 /// this text gives the same case back.
 std::string to_toml(const Case& c);
 
+/// Whether `case_toml` (a run directory's case.toml, or the case a checkpoint holds) describes
+/// case c. Both go through this reader, so a case written by an earlier lfb that knew fewer keys
+/// still matches: the keys added since take their defaults, and a key is only ever added with a
+/// default that keeps what lfb did before it. False when the text cannot be read as a case.
+bool describes_case(std::string_view case_toml, const Case& c);
+
 /// Checks the whole case for consistency (time step against contact time, particles against
 /// column, ...). parse_case calls it; tests that build a Case by hand may too.
 void validate(const Case& c);
