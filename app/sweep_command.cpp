@@ -146,7 +146,7 @@ void append_pair(std::string& row, double mean, double standard_error) {
 }
 
 std::string csv_text(const std::string& s) {
-  // Values come from TOML: strings keep their quotes, which CSV needs doubled.
+  // Quoted, with its quotes doubled, only when it holds a comma or a quote.
   if (s.find_first_of(",\"") == std::string::npos) return s;
   std::string out = "\"";
   for (char ch : s)
@@ -314,7 +314,7 @@ int sweep_command(const SweepOptions& opt) {
       ++finished;
       const bool ok = summary.value("valid", false);
       valid += ok ? 1 : 0;
-      runs_csv += std::to_string(p) + "," + csv_text(plan.values[p]) + "," +
+      runs_csv += std::to_string(p) + "," + csv_text(plan.labels[p]) + "," +
                   std::to_string(plan.seeds[r.seed_index]) + "," + (ok ? "true" : "false") + "," +
                   num(summary.value("steady_state_from_s", std::nan("")));
       for (std::size_t k = 0; k < summary_statistics().size(); ++k) {
@@ -324,7 +324,7 @@ int sweep_command(const SweepOptions& opt) {
       }
       runs_csv += "\n";
     }
-    sweep_csv += std::to_string(p) + "," + csv_text(plan.values[p]) + "," +
+    sweep_csv += std::to_string(p) + "," + csv_text(plan.labels[p]) + "," +
                  std::to_string(finished) + "," + std::to_string(valid);
     for (std::size_t k = 0; k < summary_statistics().size(); ++k) {
       const SeedEstimate e = combine_seeds(per_stat[k]);

@@ -88,6 +88,20 @@ if(NOT last_err MATCHES "holds a run of another case")
   message(FATAL_ERROR "no word of the other case:\n${last_err}")
 endif()
 
+# A sweep over a text key: sweep.csv names each value by its content, not by its TOML quotes.
+file(READ ${WORK}/sweep.toml words)
+string(REPLACE "key = \"liquid.superficial_velocity_m_s\"\nvalues = [0.12, 0.2]\nseeds = [4, 5]"
+       "key = \"liquid.voidage\"\nvalues = [\"own_cell\", \"axial_kernel\"]\nseeds = [4]" words
+       "${words}")
+file(WRITE ${WORK}/words.toml "${words}")
+expect_status(0 ${LFB} sweep ${WORK}/words.toml --out ${WORK}/words --quiet)
+file(STRINGS ${WORK}/words/sweep.csv rows)
+list(GET rows 1 first)
+list(GET rows 2 second)
+if(NOT first MATCHES "^0,own_cell,1," OR NOT second MATCHES "^1,axial_kernel,1,")
+  message(FATAL_ERROR "sweep.csv rows of a text key:\n${first}\n${second}")
+endif()
+
 # A bad value is refused before anything runs.
 file(WRITE ${WORK}/bad.toml "[sweep]\nkey = \"liquid.superficial_velocity_m_s\"\nvalues = [0.1, -1]\n[liquid]\n")
 expect_status(2 ${LFB} sweep ${WORK}/bad.toml --out ${WORK}/bad --quiet)

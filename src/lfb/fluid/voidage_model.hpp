@@ -45,8 +45,6 @@ class AxialKernelVoidage final : public VoidageModel {
   explicit AxialKernelVoidage(double sigma_m) : sigma_m_(sigma_m) {}
   void update(const Particles& p, const AxialCells& cells, std::vector<double>& seen) override;
   std::string name() const override { return "axial_kernel"; }
-  /// The smoothed profile at the cell centres of the last update.
-  const std::vector<double>& smoothed() const { return smoothed_; }
   /// Smooths a cell profile (exposed for its tests).
   static std::vector<double> smooth(const std::vector<double>& profile, double cell_height_m,
                                     double sigma_m);
@@ -55,7 +53,7 @@ class AxialKernelVoidage final : public VoidageModel {
 
  private:
   double sigma_m_;
-  std::vector<double> smoothed_;
+  std::vector<double> smoothed_;  // the smoothed profile at the cell centres, last update
 };
 
 class ParticleKernelVoidage final : public VoidageModel {

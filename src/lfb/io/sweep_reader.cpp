@@ -59,6 +59,8 @@ SweepPlan parse_sweep(const std::string& text, const std::string& source) {
     const auto& where = v.source();
     plan.values.push_back(
         text.substr(offset(where.begin), offset(where.end) - offset(where.begin)));
+    // A string by its content: sweep.csv and runs.csv hold own_cell, not "own_cell".
+    plan.labels.push_back(v.is_string() ? *v.value<std::string>() : plan.values.back());
   }
   if (const toml::node* seeds = sweep->get("seeds")) {
     const toml::array* a = seeds->as_array();

@@ -19,6 +19,7 @@ struct SweepPlan {
   std::string source;               // the file's name, for messages
   std::string key;                  // section.key
   std::vector<std::string> values;  // each a TOML value as written (0.08, "own_cell", true)
+  std::vector<std::string> labels;  // each value as a table shows it (0.08, own_cell, true)
   std::vector<std::uint64_t> seeds;
 
   /// The --set overrides of run (point, seed), after the user's own.
