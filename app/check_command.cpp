@@ -13,11 +13,11 @@
 #include "lfb/core/error.hpp"
 #include "lfb/correlations/minimum_fluidization.hpp"
 #include "lfb/correlations/richardson_zaki.hpp"
-#include "lfb/fluid/force_balance.hpp"
 #include "lfb/fluid/liquid_model.hpp"
 #include "lfb/io/case_reader.hpp"
 #include "lfb/io/initial_state.hpp"
 #include "lfb/io/sweep_reader.hpp"
+#include "lfb/sim/bed_outlook.hpp"
 
 namespace lfb::app {
 
@@ -95,11 +95,10 @@ int check_command(const CheckOptions& opt) {
     std::printf("  u_mf Wen-Yu            %.4g m/s (Eq. 15 uses %.4g m/s)\n",
                 wen_yu_minimum_fluidization_velocity(sphere), l.minimum_fluidization_velocity_m_s);
     std::printf("  relaxation time tau_p  %.4g s (Eq. 14)\n", k.relaxation_time_s);
-    const double eps_s = homogeneous_bed_solid_fraction(l, d, c.particles.density_kg_m3,
-                                                        c.gravity.acceleration_m_s2);
-    const double bed_height =
-        static_cast<double>(count) * volume / (c.column.cross_section_m2() * eps_s);
-    std::printf("  homogeneous bed        solid fraction %.4g, height %.4g m\n", eps_s, bed_height);
+    const BedOutlook outlook = bed_outlook(c, count);
+    const double eps_s = outlook.solid_fraction;
+    std::printf("  homogeneous bed        solid fraction %.4g, height %.4g m\n", eps_s,
+                outlook.bed_height_m);
     const double v_inf = k.terminal_velocity_m_s;
     if (l.superficial_velocity_m_s < l.minimum_fluidization_velocity_m_s) {
       std::printf("  packed bed             u_sf below u_mf (%.4g m/s): the bed does not expand\n",
@@ -112,45 +111,22 @@ int check_command(const CheckOptions& opt) {
           "v_inf = v_t)\n",
           rz, static_cast<double>(count) * volume / (c.column.cross_section_m2() * rz));
     }
-    if (l.superficial_velocity_m_s < k.terminal_velocity_m_s && bed_height > c.column.height_m)
-      std::printf(
-          "  warning: the homogeneous bed (%.3g m) is taller than the column (%.3g m): "
-          "the bed will reach the lid\n",
-          bed_height, c.column.height_m);
     if (l.fluctuations == FluctuationProcess::off)
       std::printf("  u_rms (Eq. 13)         off (liquid.fluctuations = \"off\")\n");
     else
       std::printf("  u_rms (Eq. 13)         %.4g m/s at the homogeneous solid fraction\n",
                   liquid.fluctuation()(l.superficial_velocity_m_s, eps_s));
-    if (l.superficial_velocity_m_s >= k.terminal_velocity_m_s)
+    if (const std::string w = outlook.lid_warning(c); !w.empty())
+      std::printf("  warning: %s\n", w.c_str());
+    if (outlook.lid_load_n > 0.0) {
       std::printf(
-          "  warning: u_sf is at or above the terminal velocity: the bed will be carried to the "
-          "lid\n");
-    if (l.superficial_velocity_m_s >= k.terminal_velocity_m_s || bed_height > c.column.height_m) {
-      // Carried to the lid, the bed packs against it (solid fraction about 0.6) and every
-      // particle pushes up with its drag less its buoyant weight; the top layer (about 0.7 of the
-      // cross-section covered) carries it all, and its spring takes it as overlap.
-      const double net_up_n =
-          liquid.drag_on_resting_particle(1.0 - 0.6).z - sphere.buoyant_weight_n();
-      if (net_up_n > 0.0) {
-        const double lid_load_n = static_cast<double>(count) * net_up_n;
-        const double top_layer =
-            std::max(1.0, 0.7 * c.column.cross_section_m2() / (0.25 * std::numbers::pi * d * d));
-        std::printf(
-            "  lid load, bed packed   %.3g N (%.3g N on each of ~%.0f particles at the lid)\n",
-            lid_load_n, lid_load_n / top_layer, top_layer);
-        if (c.contact.law == NormalLaw::linear_spring_dashpot) {
-          const double overlap_share = lid_load_n / top_layer / c.contact.stiffness_n_m / d;
-          std::printf("  lid overlap, estimated %.3g of a diameter\n", overlap_share);
-          if (overlap_share > 0.5 * c.contact.max_overlap_fraction)
-            std::printf(
-                "  warning: the particles pressed on the lid would overlap it by about %.2g of a "
-                "diameter (contact.max_overlap_fraction = %.2g): the run is likely to stop there; "
-                "contact.stiffness_n_m of %.3g N/m or more holds the load within a tenth of a "
-                "diameter (check the time step against it)\n",
-                overlap_share, c.contact.max_overlap_fraction, lid_load_n / top_layer / (0.1 * d));
-        }
-      }
+          "  lid load, bed packed   %.3g N (%.3g N on each of ~%.0f particles at the lid)\n",
+          outlook.lid_load_n, outlook.lid_load_n / outlook.lid_layer_particles,
+          outlook.lid_layer_particles);
+      if (std::isfinite(outlook.lid_overlap_diameters))
+        std::printf("  lid overlap, estimated %.3g of a diameter\n", outlook.lid_overlap_diameters);
+      if (const std::string w = outlook.overlap_warning(c); !w.empty())
+        std::printf("  warning: %s\n", w.c_str());
     }
   }
   const double fraction = static_cast<double>(count) * volume / c.column.volume_m3();

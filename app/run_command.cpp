@@ -27,6 +27,7 @@
 #include "lfb/io/report_files.hpp"
 #include "lfb/io/vtk_writer.hpp"
 #include "lfb/sim/bed_measurement.hpp"
+#include "lfb/sim/bed_outlook.hpp"
 #include "lfb/sim/simulation.hpp"
 #include "lfb/version.hpp"
 
@@ -260,6 +261,9 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
           stderr,
           "lfb: liquid: C_d0 calibration factor %.5g, terminal velocity %.4g m/s, tau_p %.4g s\n",
           k.cd_factor, k.terminal_velocity_m_s, k.relaxation_time_s);
+      // Before any time is spent: a bed that will reach the lid, and what the lid will carry.
+      for (const std::string& w : bed_outlook(c, sim->particles().size()).warnings(c))
+        std::fprintf(stderr, "lfb: warning: %s\n", w.c_str());
     }
     std::optional<VtkSeries> vtk;
     if (c.output.vtk_interval_s > 0.0) {

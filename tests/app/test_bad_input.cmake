@@ -1,6 +1,6 @@
 # Bad input, table-driven: each case exits with status 2, names the key (or the file) in its
-# message, and creates no output directory. Then the warnings `lfb check` gives for a bed the
-# liquid would carry away.
+# message, and creates no output directory. Then the warnings `lfb check` and `lfb run` give for
+# a bed the liquid would carry away.
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 file(WRITE ${WORK}/dry.toml "[particles]\ncount = 20\n")
@@ -89,3 +89,12 @@ foreach(u 0.45 0.6)
     message(FATAL_ERROR "lfb check at u_sf = ${u}: no warning of the lid (${rc}):\n${stdout}")
   endif()
 endforeach()
+# `lfb run` gives the same warnings before it starts stepping.
+execute_process(COMMAND ${LFB} run --out ${WORK}/carried --set liquid.superficial_velocity_m_s=0.6
+                        --set time.duration_s=0.001
+                RESULT_VARIABLE rc OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr)
+string(FIND "${stderr}" "lfb: warning: u_sf is at or above the terminal velocity" warned)
+string(FIND "${stderr}" "lfb: t = " stepped)
+if(warned EQUAL -1 OR NOT warned LESS stepped)
+  message(FATAL_ERROR "lfb run at u_sf = 0.6: no warning of the lid before the run (${rc}):\n${stderr}")
+endif()
