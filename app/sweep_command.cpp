@@ -28,6 +28,7 @@
 #include "lfb/io/report_files.hpp"
 #include "lfb/io/sweep_reader.hpp"
 #include "lfb/measure/block_average.hpp"
+#include "lfb/sim/bed_outlook.hpp"
 
 #ifdef LFB_WITH_MPI
 #include <mpi.h>
@@ -215,6 +216,21 @@ int sweep_command(const SweepOptions& opt) {
         "lfb: sweep of %s over %zu values x %zu seeds = %zu runs on %d rank(s) x %d job(s)\n",
         plan.key.c_str(), plan.values.size(), plan.seeds.size(), runs.size(), world.size(),
         opt.jobs);
+  // Before any run starts: the points whose bed will reach the lid (lfb run warns alike).
+  for (const Run& r : runs) {
+    const Case& c = r.loaded.value;
+    if (!talk || r.seed_index != 0 || !c.liquid.enabled) continue;
+    std::size_t count = c.particles.count;
+    try {
+      if (c.particles.initial == "file")
+        count = make_initial_particles(c, r.loaded.base_dir).size();
+    } catch (const InputError&) {
+      continue;  // the run itself reports its particle file
+    }
+    for (const std::string& w : bed_outlook(c, count).warnings(c))
+      std::fprintf(stderr, "lfb: %s (%s = %s): warning: %s\n", point_name(r.point).c_str(),
+                   plan.key.c_str(), plan.values[r.point].c_str(), w.c_str());
+  }
 
   // This rank's runs, through a pool of workers.
   std::vector<std::size_t> mine;

@@ -1,8 +1,9 @@
 # lfb sweep: 2 values x 2 seeds of a small liquid case on 2 local jobs, one row per value in
 # sweep.csv and per run in runs.csv, the same as on 1 job; a finished sweep is refused without
 # --force; a run that was lost is redone alone and gives the same rows; a run directory of an
-# older lfb is reused, one of another case refused; under mpirun (when MPI is there) the same
-# sweep.csv, bit for bit (the runs do not depend on where they ran).
+# older lfb is reused, one of another case refused; a point whose bed will reach the lid is warned
+# of; under mpirun (when MPI is there) the same sweep.csv, bit for bit (the runs do not depend on
+# where they ran).
 include(${CMAKE_CURRENT_LIST_DIR}/helpers.cmake)
 
 file(REMOVE_RECURSE ${WORK})
@@ -100,6 +101,19 @@ list(GET rows 1 first)
 list(GET rows 2 second)
 if(NOT first MATCHES "^0,own_cell,1," OR NOT second MATCHES "^1,axial_kernel,1,")
   message(FATAL_ERROR "sweep.csv rows of a text key:\n${first}\n${second}")
+endif()
+
+# A point whose bed the liquid carries to the lid is warned of before any run starts.
+file(READ ${WORK}/sweep.toml lid)
+string(REPLACE "values = [0.12, 0.2]" "values = [0.12, 0.6]" lid "${lid}")
+file(WRITE ${WORK}/lid.toml "${lid}")
+execute_process(COMMAND ${LFB} sweep ${WORK}/lid.toml --out ${WORK}/lid --set time.duration_s=0.002
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+set(expected "point_01 (liquid.superficial_velocity_m_s = 0.6): warning: u_sf is at or above")
+string(FIND "${err}" "${expected}" warned)
+string(FIND "${err}" "seed 4: " first_run)
+if(warned EQUAL -1 OR NOT warned LESS first_run)
+  message(FATAL_ERROR "no warning of the lid before the runs (${rc}):\n${err}")
 endif()
 
 # A bad value is refused before anything runs.

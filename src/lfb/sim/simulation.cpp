@@ -114,10 +114,11 @@ void Simulation::rebuild_neighbors() {
   }
   // The contacts' memory follows the new lists: a pair keeps its spring and damping for as long
   // as it stays in contact, whatever the sort does to the slots.
-  const std::vector<std::uint32_t> old_offsets = nl_.offsets();
-  const std::vector<std::uint32_t> old_neighbors = nl_.neighbors();
+  // (Copied into buffers kept from one rebuild to the next: no allocation once they are grown.)
+  old_offsets_ = nl_.offsets();
+  old_neighbors_ = nl_.neighbors();
   nl_.build(p_, permutation_);
-  history_.follow_rebuild(old_offsets, old_neighbors, nl_, permutation_);
+  history_.follow_rebuild(old_offsets_, old_neighbors_, nl_, permutation_);
 }
 
 void Simulation::compute_forces() {

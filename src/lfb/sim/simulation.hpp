@@ -123,6 +123,7 @@ class Simulation {
   bool equal_spheres_;     // one mass and radius for all: checked once, sizes never change
   std::uint64_t step_index_ = 0;
   std::vector<std::uint32_t> permutation_;
+  std::vector<std::uint32_t> old_offsets_, old_neighbors_;  // the lists before a rebuild
   bool reordered_ = false;
 };
 
