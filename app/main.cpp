@@ -3,12 +3,14 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <exception>
 
 #include "commands.hpp"
 #include "lfb/version.hpp"
 #include "plot_command.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+int run_main(int argc, char** argv) {
   CLI::App cli{"lfb " LFB_VERSION " - DEM simulation of liquid-solid fluidized beds"};
   cli.set_version_flag("--version", LFB_VERSION);
   cli.require_subcommand(1);
@@ -77,4 +79,18 @@ int main(int argc, char** argv) {
   if (*resume_cmd) return lfb::app::resume_command(resume);
   if (*plot_cmd) return lfb::app::plot_command(plot_dir);
   return lfb::app::kExitBadInput;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  // The commands report what they expect to go wrong; anything else (out of memory, a file system
+  // error) is still a message and an exit status, not an abort.
+  try {
+    return run_main(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lfb: error: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "lfb: error: an unknown exception\n");
+  }
+  return lfb::app::kExitRunFailed;
 }

@@ -124,9 +124,10 @@ int run_command(const RunOptions& opt) {
 namespace {
 
 // Set by SIGINT/SIGTERM: the run (or every run of a sweep) writes a checkpoint and its outputs so
-// far at the next step, then stops.
+// far at the next step, then stops. (A signal handler can reach nothing but a global.)
+// NOLINTNEXTLINE(cppcoreguidelines-avoid-non-const-global-variables)
 std::atomic<bool> g_stop{false};
-extern "C" void request_stop(int) {
+extern "C" void request_stop(int /*signal*/) {
   g_stop.store(true);
 }
 

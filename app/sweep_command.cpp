@@ -52,12 +52,12 @@ class World {
   World() {
 #ifdef LFB_WITH_MPI
     // Only under a launcher (mpirun sets these): a plain `lfb sweep` needs no MPI runtime.
-    const bool launched =
-        std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
+    const bool launched = std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr ||
+                          std::getenv("PMI_SIZE") != nullptr || std::getenv("PMIX_RANK") != nullptr;
     if (!launched) return;
     int inited = 0;
     MPI_Initialized(&inited);
-    if (!inited) {
+    if (inited == 0) {
       int provided = 0;
       MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
       owner_ = true;
@@ -73,6 +73,8 @@ class World {
   }
   World(const World&) = delete;
   World& operator=(const World&) = delete;
+  World(World&&) = delete;
+  World& operator=(World&&) = delete;
   int rank() const {
     return rank_;
   }
@@ -124,10 +126,11 @@ Estimate estimate_of(const nlohmann::json& summary, const std::string& name) {
   Estimate e;
   e.mean = e.standard_error = std::nan("");
   const nlohmann::json* v = find(summary, name);
-  if (v && v->contains("mean") && (*v)["mean"].is_number()) e.mean = (*v)["mean"].get<double>();
-  if (v && v->contains("stderr") && (*v)["stderr"].is_number())
+  if (v != nullptr && v->contains("mean") && (*v)["mean"].is_number())
+    e.mean = (*v)["mean"].get<double>();
+  if (v != nullptr && v->contains("stderr") && (*v)["stderr"].is_number())
     e.standard_error = (*v)["stderr"].get<double>();
-  e.reliable = !(v && v->contains("reliable"));
+  e.reliable = v == nullptr || !v->contains("reliable");
   return e;
 }
 
@@ -246,7 +249,7 @@ int sweep_command(const SweepOptions& opt) {
   };
   auto worker = [&] {
     omp_set_num_threads(1);  // the runs are the parallelism
-    for (std::size_t k; (k = next.fetch_add(1)) < mine.size();) {
+    for (std::size_t k = next.fetch_add(1); k < mine.size(); k = next.fetch_add(1)) {
       if (stop_requested()) {  // Ctrl-C: the runs under way checkpoint, no new one starts
         record(kExitInterrupted);
         break;
@@ -256,7 +259,7 @@ int sweep_command(const SweepOptions& opt) {
                                 plan.values[r.point] + "), seed " +
                                 std::to_string(plan.seeds[r.seed_index]);
       const auto start = std::chrono::steady_clock::now();
-      int status;
+      int status = kExitRunFailed;
       try {
         if (fs::exists(r.dir / "summary.json") && !opt.force) {
           if (!opt.quiet) {
