@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -68,7 +69,11 @@ class World {
   }
   ~World() {
 #ifdef LFB_WITH_MPI
-    if (owner_) MPI_Finalize();
+    if (!owner_) return;
+    // Left by an exception, this rank cannot know where the others wait for it: end them all
+    // (MPI_Finalize would wait with them for good).
+    if (std::uncaught_exceptions() > 0) MPI_Abort(MPI_COMM_WORLD, kExitRunFailed);
+    MPI_Finalize();
 #endif
   }
   World(const World&) = delete;
