@@ -180,7 +180,10 @@ double RingCellsVoidage::thinnest_ring_m(double radius_m, int rings) {
 }
 
 int RingCellsVoidage::ring_of(double r_m) const {
-  const double r2 = r_m * r_m;
+  return ring_of_squared(r_m * r_m);
+}
+
+int RingCellsVoidage::ring_of_squared(double r2) const {
   int k = 0;
   while (k < rings_ - 1 && r2 >= bound2_[static_cast<std::size_t>(k)])
     ++k;
@@ -200,7 +203,7 @@ void RingCellsVoidage::update(const Particles& p, const AxialCells& cells,
       const double x = p.x[i] + a * px_[q], y = p.y[i] + a * py_[q], z = p.z[i] + a * pz_[q];
       const double f = z / h;
       const std::size_t cell = f <= 0.0 ? 0 : std::min(cells_ - 1, static_cast<std::size_t>(f));
-      volume_[static_cast<std::size_t>(ring_of(std::hypot(x, y))) * cells_ + cell] += share;
+      volume_[static_cast<std::size_t>(ring_of_squared(x * x + y * y)) * cells_ + cell] += share;
     }
   }
   smoothed_.resize(static_cast<std::size_t>(rings_));
@@ -214,7 +217,8 @@ void RingCellsVoidage::update(const Particles& p, const AxialCells& cells,
   seen.resize(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
     seen[i] = AxialKernelVoidage::interpolate(
-        smoothed_[static_cast<std::size_t>(ring_of(std::hypot(p.x[i], p.y[i])))], h, p.z[i]);
+        smoothed_[static_cast<std::size_t>(ring_of_squared(p.x[i] * p.x[i] + p.y[i] * p.y[i]))], h,
+        p.z[i]);
 }
 
 }  // namespace lfb

@@ -84,6 +84,8 @@ class RingCellsVoidage final : public VoidageModel {
   void update(const Particles& p, const AxialCells& cells, std::vector<double>& seen) override;
   std::string name() const override { return "ring_cells"; }
   int ring_of(double r_m) const;
+  /// ring_of(√r2), without the root (the quadrature's inner loop).
+  int ring_of_squared(double r2_m2) const;
   /// Solid volume of (ring k, axial cell j) at the last update [m³].
   double solid_volume_m3(int ring, std::size_t cell) const {
     return volume_[static_cast<std::size_t>(ring) * cells_ + cell];

@@ -513,14 +513,14 @@ void validate(const Case& c) {
       throw InputError("liquid.voidage_sigma_m",
                        "the 3-D particle kernel needs a width of at least a quarter diameter (" +
                            fmt_num(0.25 * d) + " m), got " + fmt_num(l.voidage_sigma_m) + " m");
-    if (l.voidage == VoidageChoice::ring_cells &&
-        RingCellsVoidage::thinnest_ring_m(c.column.radius_m(), l.voidage_rings) < 0.5 * d)
-      throw InputError(
-          "liquid.voidage_rings",
-          std::to_string(l.voidage_rings) + " equal-area rings make the outermost " +
-              fmt_num(RingCellsVoidage::thinnest_ring_m(c.column.radius_m(), l.voidage_rings)) +
-              " m wide, under half a particle diameter (" + fmt_num(0.5 * d) +
-              " m): a ring that thin holds slivers of spheres, not particles");
+    const double thinnest_ring_m =
+        RingCellsVoidage::thinnest_ring_m(c.column.radius_m(), l.voidage_rings);
+    if (l.voidage == VoidageChoice::ring_cells && thinnest_ring_m < 0.5 * d)
+      throw InputError("liquid.voidage_rings",
+                       std::to_string(l.voidage_rings) + " equal-area rings make the outermost " +
+                           fmt_num(thinnest_ring_m) + " m wide, under half a particle diameter (" +
+                           fmt_num(0.5 * d) +
+                           " m): a ring that thin holds slivers of spheres, not particles");
     if (c.particles.density_kg_m3 <= l.density_kg_m3)
       throw InputError("particles.density_kg_m3",
                        "must exceed the liquid's density (" + fmt_num(l.density_kg_m3) +
