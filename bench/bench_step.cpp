@@ -44,7 +44,9 @@ void BM_SettledBedStep(benchmark::State& state) {
   // Steps that read the list's reference positions (NeighborList::needs_rebuild), per step.
   state.counters["reference_reads"] =
       static_cast<double>(sim.neighbor_list().displacement_checks() - checks0) / steps;
-  state.counters["neighbors_per_particle"] =
+  // List entries per particle: every pair once in half lists (the frictionless dry law), twice in
+  // full ones.
+  state.counters["list_entries_per_particle"] =
       static_cast<double>(sim.neighbor_list().pair_entries()) / static_cast<double>(n);
 }
 

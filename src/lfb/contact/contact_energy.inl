@@ -10,6 +10,8 @@ double contact_energy(const Particles& p, const NeighborList& nl, const Column& 
                       const ContactModel<Normal, Tangential>& model,
                       const ContactHistory& history) {
   const double R = column.radius_m(), H = column.height_m;
+  // A full list holds each pair twice: half of it from each particle's list.
+  const double share = nl.half() ? 1.0 : 0.5;
   return ordered_sum(p.size(), [&](std::size_t i) {
     const double ri = p.radius[i];
     double u = 0.0;
@@ -21,11 +23,10 @@ double contact_energy(const Particles& p, const NeighborList& nl, const Column& 
       const double overlap = ri + p.radius[j] - dist;
       if (overlap <= 0.0) continue;
       const double r_eff = ri * p.radius[j] / (ri + p.radius[j]);
-      // Half of each pair here, half from j's own list.
-      u += 0.5 * model.particle.energy(overlap, r_eff);
+      u += share * model.particle.energy(overlap, r_eff);
       if constexpr (Tangential::enabled)
-        u += 0.5 * model.tangential.energy(history.pair[nl.offsets()[i] + k],
-                                           model.particle.stiffness(overlap, r_eff));
+        u += share * model.tangential.energy(history.pair[nl.offsets()[i] + k],
+                                             model.particle.stiffness(overlap, r_eff));
     }
     const double side = std::sqrt(p.x[i] * p.x[i] + p.y[i] * p.y[i]) - (R - ri);
     const double walls[3] = {side, ri - p.z[i], p.z[i] + ri - H};

@@ -1,14 +1,16 @@
 #pragma once
 // The force loop: for every particle, its body force plus the contact forces of its neighbours and
-// of the three walls, summed by that particle in neighbour-list order (deterministic at any thread
-// count). Written once; the normal and tangential laws are template parameters, so the loop has no
-// virtual call and NoFriction compiles the tangential part away.
+// of the three walls, summed in an order that does not depend on the threads. Written once; the
+// normal and tangential laws are template parameters, so the loop has no virtual call and
+// NoFriction compiles the tangential part away.
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <type_traits>
+#include <vector>
 
 #include "lfb/contact/contact_history.hpp"
 #include "lfb/contact/neighbor_list.hpp"
@@ -70,18 +72,50 @@ inline void remember_impact(const Normal& law, double& damping, double approach,
 /// List entries the batched pair loop handles at once: its buffers (about 24 KB) stay in L1.
 inline constexpr std::size_t kPairBatch = 256;
 
-/// Σ_j F_ij of the particles [i0, i1) for a frictionless law that keeps no memory, written to
-/// sum_x/y/z[i − i0]. Three passes over at most kPairBatch list entries at a time: (1) copy each
-/// partner's position and velocity relative to the particle into contiguous buffers, the only
-/// scattered reads, issued together so that their cache misses overlap; (2) every entry's force in
-/// one loop without branches, which the compiler vectorizes (the square root and the division, the
-/// cost of a contact, 8 lanes at a time); (3) each particle's entries summed in list order, so the
-/// result does not depend on the batch or the thread. Non-touching entries give exactly 0.
+/// Where the half-list loop puts the force a pair gives its later particle j: p.f[j] while j is
+/// in the scatter block being worked (j < block_end), else g[j − block_end] for the next block.
+struct PairScatter {
+  double *fx, *fy, *fz;
+  double *gx, *gy, *gz;
+  std::size_t block_end;
+};
+
+/// The half-list loop's buffers of the forces a block gives the next block's particles: two per
+/// thread's run of blocks, three coordinates of `block` particles each. They grow with the
+/// lists' reach and never shrink: nothing is allocated in the step once the reach has settled.
+class NextBlockForces {
+ public:
+  void shape(std::size_t runs, std::size_t block) {
+    block_ = block;
+    if (buffers_.size() < runs * 6 * block) buffers_.resize(runs * 6 * block);
+    if (last_.size() < runs) last_.resize(runs);
+  }
+  double* forces(std::size_t run, int which) {
+    return buffers_.data() + (2 * run + static_cast<std::size_t>(which)) * 3 * block_;
+  }
+  /// Which of a run's two buffers holds what its last block gave the next run's first block.
+  int& last(std::size_t run) { return last_[run]; }
+
+ private:
+  std::size_t block_ = 0;
+  std::vector<double> buffers_;
+  std::vector<int> last_;
+};
+
+/// For a frictionless law without memory and half lists (each pair once, j > i): each particle
+/// i of [i0, i1) gets −Σ_j F_ij of its own list in sum_x/y/z[i − i0], and each partner j gets
+/// +F_ij through `out`. Three passes over at most kPairBatch list entries at a time: (1) copy
+/// each partner's position and velocity relative to the particle into contiguous buffers, the
+/// only scattered reads, issued together so that their cache misses overlap; (2) every entry's
+/// force in one loop without branches, which the compiler vectorizes (the square root and the
+/// division, the cost of a contact, 8 lanes at a time); (3) the sums and the scatter, in list
+/// order, so that the result does not depend on the batch. Non-touching entries give exactly 0.
 template <bool kUniform, class Normal>
-inline void pair_forces_batched(const Particles& p, const std::uint32_t* off,
-                                const std::uint32_t* nb, const Normal& law,
-                                const typename Normal::Pair& uniform_pair, std::size_t i0,
-                                std::size_t i1, double* sum_x, double* sum_y, double* sum_z) {
+inline void half_pair_forces_batched(const Particles& p, const std::uint32_t* off,
+                                     const std::uint32_t* nb, const Normal& law,
+                                     const typename Normal::Pair& uniform_pair, std::size_t i0,
+                                     std::size_t i1, const PairScatter& out, double* sum_x,
+                                     double* sum_y, double* sum_z) {
   const double *x = p.x.data(), *y = p.y.data(), *z = p.z.data();
   const double *vx = p.vx.data(), *vy = p.vy.data(), *vz = p.vz.data();
   const double *rad = p.radius.data(), *inv_m = p.inv_mass.data();
@@ -113,7 +147,7 @@ inline void pair_forces_batched(const Particles& p, const std::uint32_t* off,
         }
       }
     }
-    // (2) forces; n points from i to j and the force on i is −F_n n.
+    // (2) forces; n points from i to j, the force on i is −F_n n and that on j +F_n n.
     const std::uint32_t m = e1 - e0;
     for (std::uint32_t k = 0; k < m; ++k) {
       const double r2 = dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k];
@@ -128,14 +162,26 @@ inline void pair_forces_batched(const Particles& p, const std::uint32_t* off,
       fy[k] = touching_fn * ny;
       fz[k] = touching_fn * nz;
     }
-    // (3) sums, in list order
+    // (3) sums and scatter, in list order
     for (; first < i1 && off[first] < e1; ++first) {
       const std::size_t s = first - i0;
       double sx = sum_x[s], sy = sum_y[s], sz = sum_z[s];
       for (std::uint32_t e = std::max(off[first], e0); e < std::min(off[first + 1], e1); ++e) {
-        sx -= fx[e - e0];
-        sy -= fy[e - e0];
-        sz -= fz[e - e0];
+        const double gx = fx[e - e0], gy = fy[e - e0], gz = fz[e - e0];
+        sx -= gx;
+        sy -= gy;
+        sz -= gz;
+        const std::uint32_t j = nb[e];
+        if (j < out.block_end) {
+          out.fx[j] += gx;
+          out.fy[j] += gy;
+          out.fz[j] += gz;
+        } else {
+          const std::size_t k = j - out.block_end;
+          out.gx[k] += gx;
+          out.gy[k] += gy;
+          out.gz[k] += gz;
+        }
       }
       sum_x[s] = sx;
       sum_y[s] = sy;
@@ -148,11 +194,12 @@ inline void pair_forces_batched(const Particles& p, const std::uint32_t* off,
 /// Computes p.f (and p.t when friction is on) at the current positions and velocities, and the
 /// wall loads. body_acceleration: the acceleration of every particle by body forces [m/s²].
 /// equal_spheres: every particle has one mass and one radius (Particles::equal_spheres()).
+/// A frictionless law without memory needs half lists (and `scratch`), the others full lists.
 template <class Normal, class Tangential>
 void compute_contact_forces(Particles& p, const NeighborList& nl, const Column& column,
                             const ContactModel<Normal, Tangential>& model,
                             const Vec3& body_acceleration, double dt, WallLoads& loads,
-                            ContactHistory& history, bool equal_spheres) {
+                            ContactHistory& history, NextBlockForces& scratch, bool equal_spheres) {
   const std::size_t n = p.size();
   const double R = column.radius_m(), H = column.height_m;
   const std::uint32_t* off = nl.offsets().data();
@@ -166,13 +213,17 @@ void compute_contact_forces(Particles& p, const NeighborList& nl, const Column& 
   const typename Normal::Pair uniform_pair =
       n > 0 ? pp.pair(0.5 * p.mass[0], 0.5 * rad[0]) : typename Normal::Pair{};
 
-  // The frictionless law without memory (the paper's case) sums its pairs in a batched loop.
+  // The frictionless law without memory (the paper's case) takes each pair once, batched.
   constexpr bool kBatched = !Tangential::enabled && !Normal::remembers_impact;
+  if (nl.half() != kBatched)
+    throw std::logic_error(kBatched ? "a contact law without memory needs half neighbour lists"
+                                    : "a contact law with memory needs full neighbour lists");
   // Everything but the batched pair sum: body force, the scalar pair loops, the walls.
   // Equal spheres take their radius and mass from registers, not from three arrays per particle.
   const double r0 = n > 0 ? rad[0] : 0.0, m0 = n > 0 ? p.mass[0] : 0.0,
                inv_m0 = n > 0 ? inv_m[0] : 0.0;
-  auto particle_forces = [&](auto uniform_tag, std::size_t i, const Vec3& pair_sum) {
+  // Returns the particle's force; writes its torque and wall loads.
+  auto particle_forces = [&](auto uniform_tag, std::size_t i, const Vec3& pair_sum) -> Vec3 {
     constexpr bool kUniform = decltype(uniform_tag)::value;
     const double xi = x[i], yi = y[i], zi = z[i];
     const double ri = kUniform ? r0 : rad[i], inv_mi = kUniform ? inv_m0 : inv_m[i];
@@ -284,9 +335,6 @@ void compute_contact_forces(Particles& p, const NeighborList& nl, const Column& 
     } else {
       forget(history.lid, history.lid_damping);
     }
-    p.fx[i] = f.x;
-    p.fy[i] = f.y;
-    p.fz[i] = f.z;
     if constexpr (Tangential::enabled) {
       p.tx[i] = torque.x;
       p.ty[i] = torque.y;
@@ -301,31 +349,93 @@ void compute_contact_forces(Particles& p, const NeighborList& nl, const Column& 
       loads.lid_n[i] = lid;
       loads.touched[i] = touches ? 1 : 0;
     }
+    return f;
   };
 
-  // Work items of kBlock particles; the batched pair sum runs over a block's list entries.
+  // Work items of kBlock particles.
   constexpr std::size_t kBlock = 64;
-  parallel_for(
-      (n + kBlock - 1) / kBlock,
-      [&](std::size_t b) {
-        const std::size_t i0 = b * kBlock, i1 = std::min(n, i0 + kBlock);
-        if constexpr (kBatched) {
-          double sx[kBlock], sy[kBlock], sz[kBlock];
-          if (uniform) {
-            pair_forces_batched<true>(p, off, nb, pp, uniform_pair, i0, i1, sx, sy, sz);
-            for (std::size_t i = i0; i < i1; ++i)
-              particle_forces(std::true_type{}, i, Vec3{sx[i - i0], sy[i - i0], sz[i - i0]});
-          } else {
-            pair_forces_batched<false>(p, off, nb, pp, uniform_pair, i0, i1, sx, sy, sz);
-            for (std::size_t i = i0; i < i1; ++i)
-              particle_forces(std::false_type{}, i, Vec3{sx[i - i0], sy[i - i0], sz[i - i0]});
+  if constexpr (!kBatched) {
+    parallel_for(
+        (n + kBlock - 1) / kBlock,
+        [&](std::size_t b) {
+          for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+            const Vec3 f = particle_forces(std::false_type{}, i, Vec3{});
+            p.fx[i] = f.x;
+            p.fy[i] = f.y;
+            p.fz[i] = f.z;
           }
-        } else {
-          for (std::size_t i = i0; i < i1; ++i)
-            particle_forces(std::false_type{}, i, Vec3{});
+        },
+        n < kParallelMinParticles ? SIZE_MAX : 0);  // threads from the same N as every loop
+    return;
+  }
+  // Each pair once: F_ij goes to i and, with the opposite sign, to j > i. The store is cut into
+  // scatter blocks one longer than the lists' reach, so a block's pairs reach at most into the
+  // next block. A particle's force is then, in an order fixed whatever the threads, G + (H + R):
+  // G from the pairs of the previous block's particles (summed in a buffer as they come), H from
+  // those of earlier particles of its own block (summed in p.f), R its own row (its pairs with
+  // later particles, then body force and walls). Threads take contiguous runs of blocks; the
+  // first block of each run but the first gets its G once all runs are done.
+  const std::size_t block = std::size_t{nl.reach()} + 1;
+  const std::size_t blocks = (n + block - 1) / block;
+  const std::size_t runs = n < kParallelMinParticles ? std::min<std::size_t>(blocks, 1)
+                                                     : std::min(blocks, thread_count());
+  scratch.shape(runs, block);
+  double *f_x = p.fx.data(), *f_y = p.fy.data(), *f_z = p.fz.data();
+  auto run = [&](auto uniform_tag, std::size_t r) {
+    constexpr bool kUniform = decltype(uniform_tag)::value;
+    const std::size_t b0 = r * blocks / runs, b1 = (r + 1) * blocks / runs;
+    int cur = 0;  // the buffer with this block's G
+    for (std::size_t b = b0; b < b1; ++b) {
+      const std::size_t s0 = b * block, s1 = std::min(n, s0 + block);
+      std::fill(f_x + s0, f_x + s1, 0.0);
+      std::fill(f_y + s0, f_y + s1, 0.0);
+      std::fill(f_z + s0, f_z + s1, 0.0);
+      const double* g = scratch.forces(r, cur);
+      double* next = scratch.forces(r, 1 - cur);
+      std::fill(next, next + 3 * block, 0.0);
+      const PairScatter out{f_x, f_y, f_z, next, next + block, next + 2 * block, s1};
+      for (std::size_t i0 = s0; i0 < s1; i0 += kBlock) {
+        const std::size_t i1 = std::min(s1, i0 + kBlock);
+        double sx[kBlock], sy[kBlock], sz[kBlock];
+        half_pair_forces_batched<kUniform>(p, off, nb, pp, uniform_pair, i0, i1, out, sx, sy, sz);
+        for (std::size_t i = i0; i < i1; ++i) {
+          const Vec3 own =
+              particle_forces(uniform_tag, i, Vec3{sx[i - i0], sy[i - i0], sz[i - i0]});
+          const double hx = f_x[i] + own.x, hy = f_y[i] + own.y, hz = f_z[i] + own.z;
+          if (b > b0) {  // G is known; block 0 has none
+            const std::size_t k = i - s0;
+            f_x[i] = g[k] + hx;
+            f_y[i] = g[block + k] + hy;
+            f_z[i] = g[2 * block + k] + hz;
+          } else {
+            f_x[i] = hx;
+            f_y[i] = hy;
+            f_z[i] = hz;
+          }
         }
+      }
+      cur = 1 - cur;
+    }
+    scratch.last(r) = cur;
+  };
+  parallel_for(
+      runs,
+      [&](std::size_t r) {
+        if (uniform)
+          run(std::true_type{}, r);
+        else
+          run(std::false_type{}, r);
       },
-      n < kParallelMinParticles ? SIZE_MAX : 0);  // threads from the same N as every loop
+      2);
+  for (std::size_t r = 1; r < runs; ++r) {
+    const std::size_t s0 = r * blocks / runs * block, s1 = std::min(n, s0 + block);
+    const double* g = scratch.forces(r - 1, scratch.last(r - 1));
+    for (std::size_t i = s0; i < s1; ++i) {
+      f_x[i] = g[i - s0] + f_x[i];
+      f_y[i] = g[block + i - s0] + f_y[i];
+      f_z[i] = g[2 * block + i - s0] + f_z[i];
+    }
+  }
 }
 
 /// Elastic energy stored in all contacts [J] (each pair counted once), for energy balances.

@@ -9,8 +9,10 @@
 
 namespace lfb {
 
-NeighborList::NeighborList(const Column& column, double skin_m, double max_diameter_m)
+NeighborList::NeighborList(const Column& column, double skin_m, double max_diameter_m,
+                           PairLists kind)
     : skin_m_(skin_m),
+      kind_(kind),
       // x + dt v rounds by at most half an ulp of a coordinate (|x| < D + H within the column),
       // the product dt v by half an ulp of itself: 1e-14 of the extent is some twenty ulps.
       rounding_m_(1e-14 * (column.diameter_m + column.height_m + 1.0)) {
@@ -76,6 +78,7 @@ void NeighborList::fill_lists(const Particles& p) {
   const std::size_t n = p.size();
   // nf, nm, ns: cells along the fast, middle and slow axes of the cell index.
   const int nf = grid_.n[grid_.fast], nm = grid_.n[grid_.mid], ns = grid_.n[grid_.slow];
+  const bool half = kind_ == PairLists::half;
   auto for_each_candidate = [&](std::size_t i, auto&& visit) {
     const std::uint32_t c = cell_of_particle_[i];
     const int cf = static_cast<int>(c % nf), cm = static_cast<int>((c / nf) % nm),
@@ -85,8 +88,10 @@ void NeighborList::fill_lists(const Particles& p) {
       for (int im = std::max(0, cm - 1); im <= std::min(nm - 1, cm + 1); ++im) {
         const std::size_t row = (static_cast<std::size_t>(is) * nm + im) * nf;
         // Cells of one row are contiguous in the sorted store: one range per row.
-        const std::uint32_t begin = cell_start_[row + std::max(0, cf - 1)];
+        // Rows are visited in store order, so the listed j ascend; a half list takes j > i only.
+        std::uint32_t begin = cell_start_[row + std::max(0, cf - 1)];
         const std::uint32_t end = cell_start_[row + std::min(nf - 1, cf + 1) + 1];
+        if (half) begin = std::max(begin, static_cast<std::uint32_t>(i + 1));
         for (std::uint32_t j = begin; j < end; ++j) {
           if (j == i) continue;
           const double dx = p.x[j] - xi, dy = p.y[j] - yi, dz = p.z[j] - zi;
@@ -112,6 +117,16 @@ void NeighborList::fill_lists(const Particles& p) {
   z_ref_.assign(p.z.begin(), p.z.end());
   displacement_bound_m_ = 0.0;
   ++builds_;
+  measure_reach();
+}
+
+void NeighborList::measure_reach() {
+  reach_ = 0;
+  const std::size_t n = offsets_.empty() ? 0 : offsets_.size() - 1;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t e = offsets_[i]; e < offsets_[i + 1]; ++e)
+      if (neighbors_[e] > i)
+        reach_ = std::max(reach_, static_cast<std::uint32_t>(neighbors_[e] - i));
 }
 
 bool NeighborList::needs_rebuild(const Particles& p) {
@@ -128,6 +143,7 @@ bool NeighborList::needs_rebuild(const Particles& p) {
 }
 
 void NeighborList::save(ArchiveWriter& out) const {
+  out.put(static_cast<std::uint8_t>(kind_));
   for (const auto* a : {&cell_of_particle_, &cell_start_, &offsets_, &neighbors_})
     out.put(*a);
   for (const auto* a : {&x_ref_, &y_ref_, &z_ref_})
@@ -136,11 +152,16 @@ void NeighborList::save(ArchiveWriter& out) const {
 }
 
 void NeighborList::load(ArchiveReader& in) {
+  std::uint8_t kind = 0;
+  in.get(kind);
+  if (kind != static_cast<std::uint8_t>(kind_))
+    in.fail("the neighbour lists are not of the kind the contact law needs (half or full)");
   for (auto* a : {&cell_of_particle_, &cell_start_, &offsets_, &neighbors_})
     in.get(*a);
   for (auto* a : {&x_ref_, &y_ref_, &z_ref_})
     in.get(*a);
   in.get(builds_);
+  measure_reach();
   // Not in the checkpoint: the first step after a resume reads the reference positions.
   displacement_bound_m_ = std::numeric_limits<double>::infinity();
   if (cell_start_.size() != grid_.cells() + 1)

@@ -4,8 +4,10 @@
 // particle, every other particle within r_i + r_j + skin. The list stays valid until some particle
 // has moved more than half the skin since the build.
 //
-// Lists are full (each pair appears in both particles' lists) so that the force on a particle is
-// summed by that particle alone, in list order: no atomics, the same bits on any thread count.
+// Lists are full (each pair appears in both particles' lists, for the contact laws that keep a
+// memory per list entry) or half (each pair once, in the list of the particle that comes first in
+// the sorted store: j > i), for the laws without memory, which compute each pair once and give its
+// force to both particles (compute_contact_forces says how that stays thread-count independent).
 
 #include <cstddef>
 #include <cstdint>
@@ -17,10 +19,13 @@
 
 namespace lfb {
 
+enum class PairLists : std::uint8_t { full, half };
+
 class NeighborList {
  public:
   NeighborList() = default;
-  NeighborList(const Column& column, double skin_m, double max_diameter_m);
+  NeighborList(const Column& column, double skin_m, double max_diameter_m,
+               PairLists kind = PairLists::full);
 
   /// Sorts `p` by cell and rebuilds the lists from the sorted positions. `new_to_old` receives
   /// the permutation that was applied (new slot k held old slot new_to_old[k]), so that the caller
@@ -50,6 +55,10 @@ class NeighborList {
   const std::vector<std::uint32_t>& offsets() const { return offsets_; }
   const std::vector<std::uint32_t>& neighbors() const { return neighbors_; }
   double skin_m() const { return skin_m_; }
+  bool half() const { return kind_ == PairLists::half; }
+  /// The largest j − i of a listed pair: how far ahead in the store a particle's partners reach
+  /// (half lists, where every j > i; 0 when no pair is listed).
+  std::uint32_t reach() const { return reach_; }
   std::uint64_t builds() const { return builds_; }
   std::size_t pair_entries() const { return neighbors_.size(); }
   std::size_t memory_bytes() const;
@@ -69,9 +78,12 @@ class NeighborList {
   };
   std::uint32_t cell_of(double x, double y, double z) const;
   void fill_lists(const Particles& p);
+  void measure_reach();
 
   Grid grid_;
   double skin_m_ = 0.0;
+  PairLists kind_ = PairLists::full;
+  std::uint32_t reach_ = 0;
   std::vector<std::uint32_t> cell_of_particle_;
   std::vector<std::uint32_t> cell_start_;  // cells + 1 entries, into the sorted particle order
   std::vector<std::uint32_t> offsets_;     // size + 1 entries

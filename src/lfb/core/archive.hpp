@@ -4,7 +4,7 @@
 // corrupted file is refused rather than resumed from. The layout is the machine's own (a
 // checkpoint resumes on the machine kind that wrote it; it is not an exchange format).
 //
-//   "LFBCKPT2" | payload size (u64) | payload | FNV-1a 64 of the payload (u64)
+//   "LFBCKPT3" | payload size (u64) | payload | FNV-1a 64 of the payload (u64)
 
 #include <cstdint>
 #include <cstring>
@@ -28,8 +28,9 @@ inline std::uint64_t fnv1a64(std::string_view bytes) {
 }
 
 /// The first 8 bytes of a checkpoint; the digit is the format, raised when the layout changes
-/// (2: the wall meter keeps only its open contacts).
-inline constexpr char kCheckpointMagic[] = "LFBCKPT2";
+/// (2: the wall meter keeps only its open contacts; 3: the neighbour lists say whether they are
+/// half or full).
+inline constexpr char kCheckpointMagic[] = "LFBCKPT3";
 
 class ArchiveWriter {
  public:

@@ -4,6 +4,8 @@
 // (an `if` clause still pays for a parallel region: measured at about a fifth of a step at
 // N = 201). The body depends on the index alone, so the result is the same either way.
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cstddef>
 
@@ -23,6 +25,11 @@ inline void parallel_for(std::size_t n, Body&& body,
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     body(i);
+}
+
+/// The threads a parallel loop would use now (omp_get_max_threads, at least 1).
+inline std::size_t thread_count() {
+  return static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
 }
 
 /// max over i of term(i) (exact, so independent of the thread count).

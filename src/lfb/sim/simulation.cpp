@@ -50,7 +50,12 @@ Simulation::AnyModel Simulation::make_model(const Case& k) {
 Simulation::Simulation(const Case& c, Particles particles, Members /*unused*/)
     : case_data_(c),
       p_(std::move(particles)),
-      nl_(c.column, c.contact.skin_m, std::max(p_.max_diameter(), c.particles.diameter_m)),
+      // Laws that keep a memory per contact keep it per list entry, in full lists; the others
+      // take each pair once (half lists).
+      nl_(c.column, c.contact.skin_m, std::max(p_.max_diameter(), c.particles.diameter_m),
+          c.contact.friction() || c.contact.restitution_model == RestitutionModel::wet
+              ? PairLists::full
+              : PairLists::half),
       model_(make_model(c)),
       body_acceleration_{0.0, 0.0, -c.gravity.acceleration_m_s2},
       dt_(c.time.time_step_s),
@@ -125,7 +130,7 @@ void Simulation::compute_forces() {
   std::visit(
       [&](const auto& model) {
         compute_contact_forces(p_, nl_, case_data_.column, model, body_acceleration_, dt_, loads_,
-                               history_, equal_spheres_);
+                               history_, pair_scatter_, equal_spheres_);
       },
       model_);
   if (liquid_) liquid_->add_forces(p_);

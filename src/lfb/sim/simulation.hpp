@@ -113,6 +113,7 @@ class Simulation {
   NeighborList nl_;
   WallLoads loads_;
   ContactHistory history_;
+  NextBlockForces pair_scatter_;  // the half-list loop's buffers
   AnyModel model_;
   std::optional<LiquidModel> liquid_;
   std::uint64_t steps_per_interval_ = 1;
