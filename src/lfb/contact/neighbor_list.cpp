@@ -62,11 +62,9 @@ void NeighborList::build(Particles& p, std::vector<std::uint32_t>& new_to_old) {
     ++cell_start_[cell_of_particle_[i] + 1];
   std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
   new_to_old.resize(n);
-  {
-    std::vector<std::uint32_t> next(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      new_to_old[next[cell_of_particle_[i]]++] = static_cast<std::uint32_t>(i);
-  }
+  cell_next_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    new_to_old[cell_next_[cell_of_particle_[i]]++] = static_cast<std::uint32_t>(i);
   p.reorder(new_to_old);
   // The cells travel with their particles: no need to compute them again.
   apply_permutation(cell_of_particle_, new_to_old);
@@ -143,8 +141,10 @@ bool NeighborList::needs_rebuild(const Particles& p) {
 }
 
 void NeighborList::save(ArchiveWriter& out) const {
+  // The cells are not saved: every build computes them again.
   out.put(static_cast<std::uint8_t>(kind_));
-  for (const auto* a : {&cell_of_particle_, &cell_start_, &offsets_, &neighbors_})
+  out.put(static_cast<std::uint64_t>(grid_.cells()));
+  for (const auto* a : {&offsets_, &neighbors_})
     out.put(*a);
   for (const auto* a : {&x_ref_, &y_ref_, &z_ref_})
     out.put(*a);
@@ -156,7 +156,10 @@ void NeighborList::load(ArchiveReader& in) {
   in.get(kind);
   if (kind != static_cast<std::uint8_t>(kind_))
     in.fail("the neighbour lists are not of the kind the contact law needs (half or full)");
-  for (auto* a : {&cell_of_particle_, &cell_start_, &offsets_, &neighbors_})
+  std::uint64_t cells = 0;
+  in.get(cells);
+  if (cells != grid_.cells()) in.fail("the neighbour grid does not match the case");
+  for (auto* a : {&offsets_, &neighbors_})
     in.get(*a);
   for (auto* a : {&x_ref_, &y_ref_, &z_ref_})
     in.get(*a);
@@ -164,13 +167,12 @@ void NeighborList::load(ArchiveReader& in) {
   measure_reach();
   // Not in the checkpoint: the first step after a resume reads the reference positions.
   displacement_bound_m_ = std::numeric_limits<double>::infinity();
-  if (cell_start_.size() != grid_.cells() + 1)
-    in.fail("the neighbour grid does not match the case");
 }
 
 std::size_t NeighborList::memory_bytes() const {
-  return sizeof(std::uint32_t) * (cell_of_particle_.capacity() + cell_start_.capacity() +
-                                  offsets_.capacity() + neighbors_.capacity()) +
+  return sizeof(std::uint32_t) *
+             (cell_of_particle_.capacity() + cell_start_.capacity() + cell_next_.capacity() +
+              offsets_.capacity() + neighbors_.capacity()) +
          sizeof(double) * (x_ref_.capacity() + y_ref_.capacity() + z_ref_.capacity());
 }
 

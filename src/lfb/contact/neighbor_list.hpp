@@ -63,7 +63,7 @@ class NeighborList {
   std::size_t pair_entries() const { return neighbors_.size(); }
   std::size_t memory_bytes() const;
   /// The lists and their reference positions, for checkpoints (a restored list continues as if
-  /// never interrupted: same entries, same rebuild times).
+  /// never interrupted: same entries, same rebuild times). Not the cells: a build makes them.
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
 
@@ -86,6 +86,8 @@ class NeighborList {
   std::uint32_t reach_ = 0;
   std::vector<std::uint32_t> cell_of_particle_;
   std::vector<std::uint32_t> cell_start_;  // cells + 1 entries, into the sorted particle order
+  std::vector<std::uint32_t> cell_next_;   // the counting sort's next slot per cell (kept: no
+                                           // allocation per build)
   std::vector<std::uint32_t> offsets_;     // size + 1 entries
   std::vector<std::uint32_t> neighbors_;
   std::vector<double> x_ref_, y_ref_, z_ref_;
