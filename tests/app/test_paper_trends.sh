@@ -25,9 +25,9 @@ rm -rf "$work" && mkdir -p "$work"
 # MSER's prescription is then a longer run. A stationary series as correlated as the bed height at
 # u_sf >= 0.24 m/s (tau_int about 1.3 s of a 12 s run) is flagged so in about 2% of runs (AR(1)
 # with tau_int = 132 samples, 1200 samples, 4000 replicas: 2.0%), so one of the 12 runs here is
-# flagged in about one engine change in six that moves the bits. Such a run, and only such a run (its one
-# warning that one), is run again from the same start (the same bits up to 12 s) for 24 s, and it
-# then counts as valid only if the longer run raises no flag at all. The trend checks below use the
+# flagged in about one engine change in six that moves the bits. Such a run, and only such a run
+# (its one warning that one), is run again from the same start (the same bits up to 12 s) for 24 s,
+# and it then counts as valid only if the longer run raises no flag at all. The trend checks below use the
 # sweep's own 12 s statistics either way.
 steady_only='"no steady state detected'
 rescued=()
@@ -80,7 +80,7 @@ awk -v allow="$ALLOW" '
       dev = 100 * (es[i] / rz - 1)
       key = u[i] + 0
       printf "%6.2f %8.4f %8.4f %+8.1f %8s %9.0f %9.3f %3d/%d\n", u[i], es[i], rz, dev, full[key], f[i], pc[i], valid[i] + valid_longer[i], seeds[i]
-      if (valid[i] + valid_longer[i] != seeds[i]) fail("u_sf = " u[i] ": " seeds[i] - valid[i] " run(s) flagged (summary.json warnings)")
+      if (valid[i] + valid_longer[i] != seeds[i]) fail("u_sf = " u[i] ": " seeds[i] - valid[i] - valid_longer[i] " run(s) flagged (summary.json warnings)")
       if (i > 1 && !(es[i] < es[i - 1])) fail("the bed does not expand from u_sf = " u[i - 1] " to " u[i])
       if (u[i] >= 0.2 && i > 1 && u[i - 1] >= 0.2 && !(f[i] < f[i - 1]))
         fail("f_pw does not rise with eps_s between u_sf = " u[i] " and " u[i - 1])

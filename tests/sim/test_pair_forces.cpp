@@ -78,7 +78,8 @@ TEST(PairForces, EachPairTakenOnceGivesBothParticlesTheBruteForceSum) {
           const Vec3 got{p.fx[i], p.fy[i], p.fz[i]};
           largest = std::max(largest, std::sqrt(dot(expected, expected)));
           worst = std::max(worst, std::sqrt(dot(got - expected, got - expected)));
-          overlapping += std::abs(expected.z + p.mass[i] * 9.81) > 0.0 ? 1 : 0;
+          overlapping +=
+              std::abs(expected.z + p.mass[i] * c.gravity.acceleration_m_s2) > 0.0 ? 1 : 0;
         }
         EXPECT_GT(overlapping, p.size() / 2) << "most particles must touch another";
         EXPECT_LT(worst, 1e-12 * largest) << "largest force " << largest << " N";

@@ -113,7 +113,7 @@ void Simulation::save(ArchiveWriter& out) const {
 }
 
 void Simulation::rebuild_neighbors() {
-  if (!rotation_ && !remembers_impact_) {
+  if (nl_.half()) {  // no memory per contact to carry over
     nl_.build(p_, permutation_);
     return;
   }
