@@ -88,6 +88,13 @@ set_tests_properties(app.million PROPERTIES LABELS long TIMEOUT 900)
 add_test(NAME architecture.layering COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 
+# GCC on x86-64 with glibc: the drag lanes use the vector math library (optimized builds only).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
+   AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME build.drag_lanes_vectorized COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+           -DLIB=$<TARGET_FILE:lfb> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_vector_math.cmake)
+endif()
+
 # docs/input.md documents every input key, under its section, with the parser's default.
 add_test(NAME docs.input_keys COMMAND ${CMAKE_COMMAND} -DLFB=$<TARGET_FILE:lfb_app>
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/docs_work -DSRC=${CMAKE_SOURCE_DIR}

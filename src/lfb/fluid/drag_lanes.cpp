@@ -25,22 +25,22 @@ void DiFeliceDrag::force_lanes(Lanes& l) const {
   const double rho = liquid_density_kg_m3, mu = viscosity_pa_s;
   LFB_LANES_SIMD
   for (std::size_t k = 0; k < kLanes; ++k) {
-    // force(), lane by lane; a lane without slip computes with Re = 1 and keeps zero.
+    // force(), lane by lane; a lane without slip (w = 0) computes with Re = 1 and its force is
+    // 0 · w = 0. Arithmetic, not a branch: GCC moves the calls into a branch it cannot vectorize
+    // if it is given a select (`moving ? re_lane : 1.0`, or one on the magnitude).
     const double wx = l.wx[k], wy = l.wy[k], wz = l.wz[k], d = l.diameter_m[k];
     const double w = std::sqrt(wx * wx + wy * wy + wz * wz);
     const double re_lane = rho * d * l.liquid_fraction[k] * w / mu;
-    const bool moving = re_lane > 0.0;
-    const double re = moving ? re_lane : 1.0;
+    const double re = re_lane + (re_lane > 0.0 ? 0.0 : 1.0);
     const double a = 0.63 + 4.8 / std::sqrt(re);  // DallaValle
     const double cd = cd_factor * (a * a);
     const double lg = 1.5 - std::log10(re);
     const double chi = 3.7 - 0.65 * std::exp(-0.5 * lg * lg);
     const double magnitude = std::numbers::pi / 8.0 * cd * rho * d * d *
                              std::exp((2.0 - chi) * l.log_liquid_fraction[k]) * w;
-    const double m = moving ? magnitude : 0.0;
-    l.fx[k] = m * wx;
-    l.fy[k] = m * wy;
-    l.fz[k] = m * wz;
+    l.fx[k] = magnitude * wx;
+    l.fy[k] = magnitude * wy;
+    l.fz[k] = magnitude * wz;
   }
 }
 
