@@ -89,17 +89,32 @@ class NextBlockForces {
     block_ = block;
     if (buffers_.size() < runs * 6 * block) buffers_.resize(runs * 6 * block);
     if (last_.size() < runs) last_.resize(runs);
+    if (peak_.size() < runs) peak_.resize(runs);
   }
   double* forces(std::size_t run, int which) {
     return buffers_.data() + (2 * run + static_cast<std::size_t>(which)) * 3 * block_;
   }
   /// Which of a run's two buffers holds what its last block gave the next run's first block.
   int& last(std::size_t run) { return last_[run]; }
+  /// The largest value the preparation of a run's blocks returned.
+  double& peak(std::size_t run) { return peak_[run]; }
 
  private:
   std::size_t block_ = 0;
   std::vector<double> buffers_;
   std::vector<int> last_;
+  std::vector<double> peak_;
+};
+
+/// compute_contact_forces' hook `prepare(s0, s1)`: makes the particles of slots [s0, s1) ready
+/// for the force evaluation (the step's kick and drift) and returns a number, of which
+/// compute_contact_forces returns the largest. It is called once for every slot, before the loop
+/// reads that slot: the half-list loop readies each scatter block just before the block that
+/// reaches into it, so the state streams from memory once per step instead of twice. This one
+/// does nothing.
+struct NoPreparation {
+  static constexpr bool kActive = false;
+  double operator()(std::size_t /*s0*/, std::size_t /*s1*/) const { return 0.0; }
 };
 
 /// For a frictionless law without memory and half lists (each pair once, j > i): each particle
@@ -195,11 +210,13 @@ inline void half_pair_forces_batched(const Particles& p, const std::uint32_t* of
 /// wall loads. body_acceleration: the acceleration of every particle by body forces [m/s²].
 /// equal_spheres: every particle has one mass and one radius (Particles::equal_spheres()).
 /// A frictionless law without memory needs half lists (and `scratch`), the others full lists.
-template <class Normal, class Tangential>
-void compute_contact_forces(Particles& p, const NeighborList& nl, const Column& column,
-                            const ContactModel<Normal, Tangential>& model,
-                            const Vec3& body_acceleration, double dt, WallLoads& loads,
-                            ContactHistory& history, NextBlockForces& scratch, bool equal_spheres) {
+/// `prepare`: see NoPreparation; returns the largest value it returned (0 without one).
+template <class Normal, class Tangential, class Prepare = NoPreparation>
+double compute_contact_forces(Particles& p, const NeighborList& nl, const Column& column,
+                              const ContactModel<Normal, Tangential>& model,
+                              const Vec3& body_acceleration, double dt, WallLoads& loads,
+                              ContactHistory& history, NextBlockForces& scratch, bool equal_spheres,
+                              Prepare prepare = {}) {
   const std::size_t n = p.size();
   const double R = column.radius_m(), H = column.height_m;
   const std::uint32_t* off = nl.offsets().data();
@@ -355,6 +372,13 @@ void compute_contact_forces(Particles& p, const NeighborList& nl, const Column& 
   // Work items of kBlock particles.
   constexpr std::size_t kBlock = 64;
   if constexpr (!kBatched) {
+    // Full lists: a particle's partners lie before and after it; everything is readied first.
+    double peak = 0.0;
+    if constexpr (Prepare::kActive)
+      peak = parallel_max(
+          (n + kBlock - 1) / kBlock,
+          [&](std::size_t b) { return prepare(b * kBlock, std::min(n, (b + 1) * kBlock)); },
+          n < kParallelMinParticles ? SIZE_MAX : 0);
     parallel_for(
         (n + kBlock - 1) / kBlock,
         [&](std::size_t b) {
@@ -366,7 +390,7 @@ void compute_contact_forces(Particles& p, const NeighborList& nl, const Column& 
           }
         },
         n < kParallelMinParticles ? SIZE_MAX : 0);  // threads from the same N as every loop
-    return;
+    return peak;
   }
   // Each pair once: F_ij goes to i and, with the opposite sign, to j > i. The store is cut into
   // scatter blocks one longer than the lists' reach, so a block's pairs reach at most into the
@@ -375,17 +399,26 @@ void compute_contact_forces(Particles& p, const NeighborList& nl, const Column& 
   // those of earlier particles of its own block (summed in p.f), R its own row (its pairs with
   // later particles, then body force and walls). Threads take contiguous runs of blocks; the
   // first block of each run but the first gets its G once all runs are done.
+  // With a preparation, each run readies its first block before any run starts (a block's pairs
+  // read the next block, which may be the next run's first), then block b + 1 before block b.
+  // (Block b + 1's old forces are still there: b scatters into it through the buffer.)
   const std::size_t block = std::size_t{nl.reach()} + 1;
   const std::size_t blocks = (n + block - 1) / block;
   const std::size_t runs = n < kParallelMinParticles ? std::min<std::size_t>(blocks, 1)
                                                      : std::min(blocks, thread_count());
   scratch.shape(runs, block);
+  auto ready = [&](std::size_t b) { return prepare(b * block, std::min(n, (b + 1) * block)); };
+  if constexpr (Prepare::kActive)
+    parallel_for(
+        runs, [&](std::size_t r) { scratch.peak(r) = ready(r * blocks / runs); }, 2);
   double *f_x = p.fx.data(), *f_y = p.fy.data(), *f_z = p.fz.data();
   auto run = [&](auto uniform_tag, std::size_t r) {
     constexpr bool kUniform = decltype(uniform_tag)::value;
     const std::size_t b0 = r * blocks / runs, b1 = (r + 1) * blocks / runs;
     int cur = 0;  // the buffer with this block's G
     for (std::size_t b = b0; b < b1; ++b) {
+      if constexpr (Prepare::kActive)
+        if (b + 1 < b1) scratch.peak(r) = std::max(scratch.peak(r), ready(b + 1));
       const std::size_t s0 = b * block, s1 = std::min(n, s0 + block);
       std::fill(f_x + s0, f_x + s1, 0.0);
       std::fill(f_y + s0, f_y + s1, 0.0);
@@ -436,6 +469,11 @@ void compute_contact_forces(Particles& p, const NeighborList& nl, const Column& 
       f_z[i] = g[2 * block + i - s0] + f_z[i];
     }
   }
+  double peak = 0.0;
+  if constexpr (Prepare::kActive)
+    for (std::size_t r = 0; r < runs; ++r)
+      peak = std::max(peak, scratch.peak(r));
+  return peak;
 }
 
 /// Elastic energy stored in all contacts [J] (each pair counted once), for energy balances.

@@ -127,14 +127,31 @@ void Simulation::rebuild_neighbors() {
 }
 
 void Simulation::compute_forces() {
-  std::visit(
-      [&](const auto& model) {
-        compute_contact_forces(p_, nl_, case_data_.column, model, body_acceleration_, dt_, loads_,
-                               history_, pair_scatter_, equal_spheres_);
-      },
-      model_);
+  compute_contact_forces_now(NoPreparation{});
   if (liquid_) liquid_->add_forces(p_);
 }
+
+template <class Prepare>
+double Simulation::compute_contact_forces_now(Prepare prepare) {
+  return std::visit(
+      [&](const auto& model) {
+        return compute_contact_forces(p_, nl_, case_data_.column, model, body_acceleration_, dt_,
+                                      loads_, history_, pair_scatter_, equal_spheres_, prepare);
+      },
+      model_);
+}
+
+namespace {
+
+// A preparation for compute_contact_forces (see NoPreparation) that calls `go`.
+template <class Go>
+struct BlockPreparation {
+  static constexpr bool kActive = true;
+  Go* go;
+  double operator()(std::size_t s0, std::size_t s1) const { return (*go)(s0, s1); }
+};
+
+}  // namespace
 
 void Simulation::step() {
   const std::size_t n = p_.size();
@@ -142,9 +159,11 @@ void Simulation::step() {
   // Eq. 9: s(t+Δt) = s + v Δt + ½ a Δt², as a half kick followed by a drift. The last step's
   // second half kick, still owed unless something read the velocities since, goes in the same
   // pass: one sweep over the state instead of two, and the same arithmetic as two sweeps.
+  // Returns the largest v² of the slots [s0, s1).
   const double inv_m0 = n > 0 ? p_.inv_mass[0] : 0.0;
-  auto kick_and_drift = [&](auto owed, auto uniform) {
-    return parallel_max(n, [&](std::size_t i) {
+  auto kick_and_drift = [&](auto owed, auto uniform, std::size_t s0, std::size_t s1) {
+    double max_v2 = 0.0;
+    for (std::size_t i = s0; i < s1; ++i) {
       const double im = decltype(uniform)::value ? inv_m0 : p_.inv_mass[i];
       double vx = p_.vx[i], vy = p_.vy[i], vz = p_.vz[i];
       if constexpr (decltype(owed)::value) {
@@ -161,15 +180,38 @@ void Simulation::step() {
       p_.x[i] += dt_ * vx;
       p_.y[i] += dt_ * vy;
       p_.z[i] += dt_ * vz;
-      return vx * vx + vy * vy + vz * vz;
-    });
+      max_v2 = std::max(max_v2, vx * vx + vy * vy + vz * vz);
+    }
+    return max_v2;
   };
-  const double max_v2 =
-      kick_owed_ ? (equal_spheres_ ? kick_and_drift(std::true_type{}, std::true_type{})
-                                   : kick_and_drift(std::true_type{}, std::false_type{}))
-                 : (equal_spheres_ ? kick_and_drift(std::false_type{}, std::true_type{})
-                                   : kick_and_drift(std::false_type{}, std::false_type{}));
-  if (rotation_) half_kick_rotation(kick_owed_ ? 2 : 1);
+  const bool owed = kick_owed_;
+  auto kick_and_drift_slots = [&](std::size_t s0, std::size_t s1) {
+    using T = std::true_type;
+    using F = std::false_type;
+    return owed ? (equal_spheres_ ? kick_and_drift(T{}, T{}, s0, s1)
+                                  : kick_and_drift(T{}, F{}, s0, s1))
+                : (equal_spheres_ ? kick_and_drift(F{}, T{}, s0, s1)
+                                  : kick_and_drift(F{}, F{}, s0, s1));
+  };
+  // With half lists (no rotation, no memory per contact) the drift goes block by block inside
+  // the force loop, each block just before the loop reads it (compute_contact_forces): the state
+  // streams from memory once per step, not twice. The forces are those of the drifted positions
+  // with the lists of the last build, the same numbers as drift-then-forces; if the drift made
+  // the lists stale, they are built again and the forces computed again.
+  const bool fused = nl_.half() && !rotation_;
+  double max_v2 = 0.0;
+  if (fused) {
+    max_v2 = compute_contact_forces_now(
+        BlockPreparation<decltype(kick_and_drift_slots)>{&kick_and_drift_slots});
+  } else {
+    constexpr std::size_t kChunk = 64;
+    max_v2 = parallel_max((n + kChunk - 1) / kChunk,
+                          [&](std::size_t c) {
+                            return kick_and_drift_slots(c * kChunk, std::min(n, (c + 1) * kChunk));
+                          },
+                          n < kParallelMinParticles ? SIZE_MAX : 0);
+    if (rotation_) half_kick_rotation(owed ? 2 : 1);
+  }
   kick_owed_ = false;
   nl_.add_drift(dt_ * std::sqrt(max_v2));
   reordered_ = nl_.needs_rebuild(p_);
@@ -186,7 +228,8 @@ void Simulation::step() {
   }
   // Forces at the new positions with the half-step velocities (physics.md §4). The second half
   // kick waits for the next step or for a reader of the velocities (complete_kick).
-  compute_forces();
+  if (!fused || reordered_) compute_contact_forces_now(NoPreparation{});
+  if (liquid_) liquid_->add_forces(p_);
   kick_owed_ = true;
   ++step_index_;
 }

@@ -101,6 +101,9 @@ class Simulation {
   /// Sets up the liquid model when the case has one (true then).
   bool make_liquid();
   void compute_forces();
+  /// compute_contact_forces with this case's model and a preparation hook (contact_forces.hpp).
+  template <class Prepare>
+  double compute_contact_forces_now(Prepare prepare);
   /// The last step's second half kick, when it is still owed: p_ then holds v(t) (step()).
   void complete_kick() const;
   void half_kick_rotation(int halves) const;
