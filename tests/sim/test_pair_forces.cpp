@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lfb/contact/contact_forces.hpp"
 #include "lfb/contact/linear_spring_dashpot.hpp"
 #include "lfb/core/random.hpp"
 #include "lfb/sim/simulation.hpp"
@@ -38,11 +39,15 @@ Case slab_case() {
   return c;
 }
 
+// The case's linear law for a coefficient of restitution e (particles or walls).
+LinearSpringDashpot linear_law(const Case& c, double e) {
+  return LinearSpringDashpot::from_restitution(c.contact.stiffness_n_m, e, c.contact.repulsive_only,
+                                               c.contact.calibration);
+}
+
 // m g + Σ_{j ≠ i} F_ij over all pairs, for particle slot i of `p`.
 Vec3 brute_force(const Particles& p, const Case& c, std::size_t i) {
-  const LinearSpringDashpot law =
-      LinearSpringDashpot::from_restitution(c.contact.stiffness_n_m, c.contact.restitution,
-                                            c.contact.repulsive_only, c.contact.calibration);
+  const LinearSpringDashpot law = linear_law(c, c.contact.restitution);
   Vec3 f{0.0, 0.0, -p.mass[i] * c.gravity.acceleration_m_s2};
   for (std::size_t j = 0; j < p.size(); ++j) {
     if (j == i) continue;
@@ -92,6 +97,52 @@ TEST(PairForces, EachPairTakenOnceGivesBothParticlesTheBruteForceSum) {
       }
     }
   }
+  omp_set_num_threads(1);
+}
+
+// With half lists the step drifts each block inside the force loop, just before the loop reads
+// it, with the lists of the last build; where the drift made them stale, they are built again and
+// the forces computed again. After every step the forces must be those of the new positions and
+// half-step velocities: the brute-force sum's, and bit for bit those that one evaluation with the
+// lists the step leaves gives (which the speculative pass alone does not, after a rebuild).
+TEST(PairForces, DriftInsideTheLoopGivesTheForcesOfTheNewPositions) {
+  const Case c = slab_case();
+  const ContactModel<LinearSpringDashpot, NoFriction> model{
+      linear_law(c, c.contact.restitution), linear_law(c, c.contact.wall_restitution), {}, {}};
+  const Vec3 gravity{0.0, 0.0, -c.gravity.acceleration_m_s2};
+  omp_set_num_threads(2);  // two runs of blocks: the first blocks are readied before either runs
+  Simulation sim(c, crowded_slab(0.008, 0.008, 23));
+  std::size_t rebuild_steps = 0, checked = 0;
+  for (int step = 1; step <= 400 && rebuild_steps < 4; ++step) {
+    const std::uint64_t builds = sim.neighbor_list().builds();
+    sim.step();
+    const bool rebuilt = sim.neighbor_list().builds() != builds;
+    rebuild_steps += rebuilt ? 1 : 0;
+    if (!rebuilt && step % 50 != 1) continue;
+    SCOPED_TRACE(::testing::Message() << "step " << step << (rebuilt ? " (rebuilt)" : ""));
+    const Particles& p = sim.particles_as_stepped();
+    double largest = 0.0, worst = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec3 expected = brute_force(p, c, i);
+      const Vec3 got{p.fx[i], p.fy[i], p.fz[i]};
+      largest = std::max(largest, std::sqrt(dot(expected, expected)));
+      worst = std::max(worst, std::sqrt(dot(got - expected, got - expected)));
+    }
+    EXPECT_LT(worst, 1e-12 * largest);
+    Particles again = p;
+    WallLoads loads;
+    loads.resize(again.size());
+    ContactHistory history;
+    NextBlockForces scratch;
+    compute_contact_forces(again, sim.neighbor_list(), c.column, model, gravity, c.time.time_step_s,
+                           loads, history, scratch, again.equal_spheres());
+    EXPECT_EQ(again.fx, p.fx);
+    EXPECT_EQ(again.fy, p.fy);
+    EXPECT_EQ(again.fz, p.fz);
+    ++checked;
+  }
+  EXPECT_GE(rebuild_steps, 2u) << "the lists must go stale during the test";
+  EXPECT_GE(checked, 4u);
   omp_set_num_threads(1);
 }
 
