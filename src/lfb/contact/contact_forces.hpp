@@ -106,12 +106,11 @@ class NextBlockForces {
   std::vector<double> peak_;
 };
 
-/// compute_contact_forces' hook `prepare(s0, s1)`: makes the particles of slots [s0, s1) ready
-/// for the force evaluation (the step's kick and drift) and returns a number, of which
-/// compute_contact_forces returns the largest. It is called once for every slot, before the loop
-/// reads that slot: the half-list loop readies each scatter block just before the block that
-/// reaches into it, so the state streams from memory once per step instead of twice. This one
-/// does nothing.
+/// compute_contact_forces' hook `prepare(s0, s1)`, half lists only: makes the particles of slots
+/// [s0, s1) ready for the force evaluation (the step's kick and drift) and returns a number, of
+/// which compute_contact_forces returns the largest. It is called once for every slot, before
+/// the loop reads that slot: each scatter block just before the block that reaches into it, so
+/// the state streams from memory once per step instead of twice. This one does nothing.
 struct NoPreparation {
   static constexpr bool kActive = false;
   double operator()(std::size_t /*s0*/, std::size_t /*s1*/) const { return 0.0; }
@@ -372,13 +371,10 @@ double compute_contact_forces(Particles& p, const NeighborList& nl, const Column
   // Work items of kBlock particles.
   constexpr std::size_t kBlock = 64;
   if constexpr (!kBatched) {
-    // Full lists: a particle's partners lie before and after it; everything is readied first.
-    double peak = 0.0;
+    // Full lists belong to laws with a memory per contact, which this loop updates: their forces
+    // cannot be computed speculatively and again, so they take no preparation (Simulation::step).
     if constexpr (Prepare::kActive)
-      peak = parallel_max(
-          (n + kBlock - 1) / kBlock,
-          [&](std::size_t b) { return prepare(b * kBlock, std::min(n, (b + 1) * kBlock)); },
-          n < kParallelMinParticles ? SIZE_MAX : 0);
+      throw std::logic_error("a preparation needs half neighbour lists");
     parallel_for(
         (n + kBlock - 1) / kBlock,
         [&](std::size_t b) {
@@ -390,7 +386,7 @@ double compute_contact_forces(Particles& p, const NeighborList& nl, const Column
           }
         },
         n < kParallelMinParticles ? SIZE_MAX : 0);  // threads from the same N as every loop
-    return peak;
+    return 0.0;
   }
   // Each pair once: F_ij goes to i and, with the opposite sign, to j > i. The store is cut into
   // scatter blocks one longer than the lists' reach, so a block's pairs reach at most into the

@@ -193,12 +193,13 @@ void Simulation::step() {
                 : (equal_spheres_ ? kick_and_drift(F{}, T{}, s0, s1)
                                   : kick_and_drift(F{}, F{}, s0, s1));
   };
-  // With half lists (no rotation, no memory per contact) the drift goes block by block inside
-  // the force loop, each block just before the loop reads it (compute_contact_forces): the state
-  // streams from memory once per step, not twice. The forces are those of the drifted positions
-  // with the lists of the last build, the same numbers as drift-then-forces; if the drift made
-  // the lists stale, they are built again and the forces computed again.
-  const bool fused = nl_.half() && !rotation_;
+  // With half lists (frictionless, so no rotation; no memory per contact) the drift goes block
+  // by block inside the force loop, each block just before the loop reads it
+  // (compute_contact_forces): the state streams from memory once per step, not twice. The forces
+  // are those of the drifted positions with the lists of the last build, the same numbers as
+  // drift-then-forces; if the drift made the lists stale, they are built again and the forces
+  // computed again.
+  const bool fused = nl_.half();
   double max_v2 = 0.0;
   if (fused) {
     max_v2 = compute_contact_forces_now(
