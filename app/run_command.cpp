@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -386,6 +387,15 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
                    pm(report.pressure_direct_pa).c_str(), pm(report.pressure_eq19_pa).c_str(),
                    pm(report.wall_collision_frequency_hz).c_str(),
                    report.valid ? "" : " (NOT VALID: see the warnings)");
+      if (report.random_suspension_rms > 0.0 && std::isfinite(report.wave_amplitude.mean))
+        std::fprintf(stderr,
+                     "     voidage waves: cell solid fraction rms %s, %.2g times a homogeneous "
+                     "suspension's %.2g; speed %s m/s\n",
+                     pm(report.wave_amplitude).c_str(),
+                     report.wave_amplitude.mean / report.random_suspension_rms,
+                     report.random_suspension_rms,
+                     std::isfinite(report.wave_speed_m_s.mean) ? pm(report.wave_speed_m_s).c_str()
+                                                               : "none (no travelling wave)");
     }
     if (!opt.quiet)
       std::fprintf(

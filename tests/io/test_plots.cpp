@@ -87,7 +87,7 @@ fs::path fabricate_sweep(const std::string& name) {
   return dir;
 }
 
-fs::path fabricate_run(const std::string& name) {
+fs::path fabricate_run(const std::string& name, bool with_wave_rms = false) {
   const fs::path dir = fresh_dir(name);
   std::string series =
       "time_s,kinetic_energy_j,elastic_energy_j,total_energy_j,bottom_force_n,lid_force_n,"
@@ -100,12 +100,13 @@ fs::path fabricate_run(const std::string& name) {
   }
   write_file_atomically(dir / "timeseries.csv", series);
   std::string profiles =
-      "z_m,solid_fraction,granular_temperature_m2_s2,wall_pressure_pa,empty_time_share\n";
+      "z_m,solid_fraction,granular_temperature_m2_s2,wall_pressure_pa,empty_time_share";
+  profiles += with_wave_rms ? ",solid_fraction_rms,random_suspension_rms\n" : "\n";
   for (int k = 0; k < 20; ++k) {
     const double z = 0.006 + 0.012 * k;
     profiles += std::to_string(z) + "," + std::to_string(z < 0.1 ? 0.4 : 0.0) + "," +
                 std::to_string(z < 0.1 ? 2e-4 : 0.0) + "," + std::to_string(z < 0.1 ? 0.8 : 0.0) +
-                ",0\n";
+                ",0" + (with_wave_rms ? std::string(z < 0.1 ? ",0.05,0.01" : ",0,0") : "") + "\n";
   }
   write_file_atomically(dir / "profiles.csv", profiles);
   write_file_atomically(dir / "summary.json",
@@ -194,6 +195,19 @@ TEST(Plots, RunGivesTimeSeriesAndProfiles) {
   // The height is plotted as twice the mean particle height.
   const std::string dat = slurp(dir / "figures" / "timeseries.dat");
   EXPECT_NE(dat.find("\n0 0.06 "), std::string::npos) << dat.substr(0, 400);
+}
+
+// A run of an lfb that measures voidage waves: the solid-fraction panel shades ε_s ± its rms;
+// one of an older lfb (no such column) draws the line alone and does not complain.
+TEST(Plots, RunProfilesShadeTheVoidageWaves) {
+  if (!gnuplot_available()) GTEST_SKIP() << "gnuplot not found (apt-get install gnuplot-nox)";
+  const PlotReport with = plot_directory(fabricate_run("run_waves", true));
+  const std::string gp = slurp(with.figures_dir / "profiles.gp");
+  EXPECT_NE(gp.find("using 1:($2-$6):($2+$6) with filledcurves"), std::string::npos) << gp;
+  const PlotReport without = plot_directory(fabricate_run("run_no_waves"));
+  EXPECT_EQ(slurp(without.figures_dir / "profiles.gp").find("filledcurves"), std::string::npos);
+  for (const std::string& w : without.warnings)
+    EXPECT_EQ(w.find("solid_fraction_rms"), std::string::npos) << w;
 }
 
 TEST(Plots, EmptyDirectoryNamesWhatIsMissing) {

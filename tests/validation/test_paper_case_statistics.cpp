@@ -48,7 +48,8 @@ TEST(PaperCaseStatistics, SteadyFiniteAndPressureAndTemperatureWithin10Percent) 
                                                       {"granular_pressure_pa", "enduring"},
                                                       {"models_pa", "batchelor"},
                                                       {"models_pa", "ding_gidaspow"},
-                                                      {"models_pa", "wang_ge"}};
+                                                      {"models_pa", "wang_ge"},
+                                                      {"voidage_diagnostics", "wave_amplitude"}};
   auto at = [&](const std::vector<std::string>& path) {
     const nlohmann::json* v = &j;
     for (const auto& k : path)

@@ -798,6 +798,11 @@ PlotReport plot_run(const fs::path& dir, const PlotOptions& options) {
     const int th = optional_column("granular_temperature_m2_s2", "granular temperature [m^2/s^2]");
     const int wp = optional_column("wall_pressure_pa", "wall pressure [Pa]");
     optional_column("empty_time_share", "share of the time the slab is empty [-]");
+    // Voidage waves (lfb after 2026-12-17): the band ε_s ± its rms over time.
+    const int rms = t.has("solid_fraction_rms")
+                        ? table.add("rms over time of the solid fraction [-] = solid_fraction_rms",
+                                    t.numbers("solid_fraction_rms"))
+                        : 0;
     table.sort_by(x);
     auto panel = [&](int y, const std::string& title, const std::string& ylabel,
                      const std::string& what) {
@@ -809,7 +814,22 @@ PlotReport plot_run(const fs::path& dir, const PlotOptions& options) {
     std::string body = kCommon;
     body += "set multiplot layout 3,1 title \"Run " + run_title + ": axial profiles\"\n";
     body += he_arrow + "set xlabel \"height above the bottom z [m]\"\n";
-    body += panel(sf, "solid fraction ε_s(z)", "ε_s [-]", "solid_fraction");
+    if (rms > 0) {
+      Clauses c(table, name + ".dat", warnings, name);
+      const std::string band = std::to_string(x) + ":($" + std::to_string(sf) + "-$" +
+                               std::to_string(rms) + "):($" + std::to_string(sf) + "+$" +
+                               std::to_string(rms) + ")";
+      c.add(x, rms, band, "filledcurves fs transparent solid 0.25 noborder " + std::string(kBlue),
+            "± rms over time (voidage waves)", "solid_fraction_rms");
+      c.add(x, sf, cols(x, sf), with("linespoints pt 7 ps 0.6 lw 1.5", kBlue), "time average",
+            "solid_fraction");
+      body +=
+          "set title \"solid fraction ε_s(z)\"\nset ylabel \"ε_s [-]\"\nset yrange [0:*]\n"
+          "set key top right\n" +
+          plot_command(c.list());
+    } else {
+      body += panel(sf, "solid fraction ε_s(z)", "ε_s [-]", "solid_fraction");
+    }
     body += panel(th, "granular temperature θ(z)", "θ [m^2/s^2]", "granular_temperature_m2_s2");
     body += panel(wp, "side-wall pressure P(z), direct", "P [Pa]", "wall_pressure_pa");
     body += "unset multiplot\nunset arrow\nunset label\n";

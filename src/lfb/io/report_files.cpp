@@ -49,7 +49,9 @@ const std::vector<std::string>& summary_statistics() {
                                                  "models_pa.ding_gidaspow",
                                                  "models_pa.wang_ge",
                                                  "voidage_diagnostics.seen_solid_fraction",
-                                                 "voidage_diagnostics.empty_slab_share"};
+                                                 "voidage_diagnostics.empty_slab_share",
+                                                 "voidage_diagnostics.wave_amplitude",
+                                                 "voidage_diagnostics.wave_speed_m_s"};
   return names;
 }
 
@@ -84,17 +86,23 @@ nlohmann::json report_json(const BedReport& r) {
                     {"wang_ge", value(r.wang_ge_pa)}};
   j["voidage_diagnostics"] = {{"seen_solid_fraction", value(r.seen_solid_fraction)},
                               {"empty_slab_share", value(r.empty_slab_share)},
+                              {"wave_amplitude", value(r.wave_amplitude)},
+                              {"random_suspension_rms", r.random_suspension_rms},
+                              {"wave_speed_m_s", value(r.wave_speed_m_s)},
+                              {"wave_correlation", r.wave_correlation},
                               {"mean_lid_force_n", r.mean_lid_force_n}};
   return j;
 }
 
 std::string profiles_csv(const BedReport& r) {
   std::string out =
-      "z_m,solid_fraction,granular_temperature_m2_s2,wall_pressure_pa,empty_time_share\n";
+      "z_m,solid_fraction,granular_temperature_m2_s2,wall_pressure_pa,empty_time_share,"
+      "solid_fraction_rms,random_suspension_rms\n";
   char buf[256];
   for (const ProfileRow& row : r.profile) {
-    std::snprintf(buf, sizeof buf, "%.6g,%.8g,%.8g,%.8g,%.6g\n", row.z_m, row.solid_fraction,
-                  row.temperature_m2_s2, row.wall_pressure_pa, row.empty_time_share);
+    std::snprintf(buf, sizeof buf, "%.6g,%.8g,%.8g,%.8g,%.6g,%.6g,%.6g\n", row.z_m,
+                  row.solid_fraction, row.temperature_m2_s2, row.wall_pressure_pa,
+                  row.empty_time_share, row.solid_fraction_rms, row.random_suspension_rms);
     out += buf;
   }
   return out;

@@ -19,7 +19,8 @@ nlohmann::json report_json(const BedReport& r);
 /// ("granular_pressure_pa.direct"), each as a column `name` and a column `name_stderr`.
 const std::vector<std::string>& summary_statistics();
 
-/// z_m, solid_fraction, granular_temperature_m2_s2, wall_pressure_pa, empty_time_share.
+/// z_m, solid_fraction, granular_temperature_m2_s2, wall_pressure_pa, empty_time_share,
+/// solid_fraction_rms, random_suspension_rms.
 std::string profiles_csv(const BedReport& r);
 
 /// The header and one row of collisions.csv.

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "lfb/measure/bed_profile.hpp"
+#include "lfb/measure/voidage_waves.hpp"
 
 namespace lfb {
 
@@ -267,6 +268,47 @@ BedReport analyse_bed(const BedSampler& sampler, const WallImpulseMeter& wall,
       [](const Sums& u, double) { return u.empty_cells > 0.0 ? u.empty / u.empty_cells : 0.0; });
   const Sums all = sums(0, window);
   r.mean_lid_force_n = all.lid / static_cast<double>(window);
+  // Voidage waves: each cell's fluctuation about its whole-window mean, block by block.
+  auto wave_square = [&](std::size_t k, std::size_t b0, std::size_t e0) {
+    double sq = 0.0;
+    for (std::size_t j = b0; j < e0; ++j) {
+      const double dev = cell(j, k).solid_fraction - phi[k];
+      sq += dev * dev;
+    }
+    return sq / static_cast<double>(e0 - b0);
+  };
+  auto reference = [&](std::size_t k) {
+    return random_suspension_cell_rms(phi[k], s.column_diameter_m, dz, d);
+  };
+  std::size_t cells_below = 0;
+  double reference_square = 0.0;
+  for (std::size_t k = 0; k < nc; ++k)
+    if (below(k, dz) == 1.0) ++cells_below, reference_square += reference(k) * reference(k);
+  r.wave_amplitude = block_statistic(window, b, [&](std::size_t b0, std::size_t e0) {
+    double sq = 0.0;
+    for (std::size_t k = 0; k < nc; ++k)
+      if (below(k, dz) == 1.0) sq += wave_square(k, b0, e0);
+    return cells_below > 0 ? std::sqrt(sq / static_cast<double>(cells_below)) : kNaN;
+  });
+  r.random_suspension_rms =
+      cells_below > 0 ? std::sqrt(reference_square / static_cast<double>(cells_below)) : kNaN;
+  // Their speed: cells 3 d apart (2 of the paper's 12 mm cells: no sphere in both, and a lag of
+  // ~0.2 s, under half the ~0.6 s period of the paper's waves), lags up to 2 s (and 1000
+  // samples, which bounds the work at fine sample intervals).
+  std::vector<double> deviation(window * cells_below);
+  for (std::size_t j = 0; j < window; ++j)
+    for (std::size_t k = 0; k < cells_below; ++k)
+      deviation[j * cells_below + k] = cell(j, k).solid_fraction - phi[k];
+  const std::size_t gap =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(3.0 * d / dz)));
+  const std::size_t max_lag =
+      std::min({window / 4, static_cast<std::size_t>(std::lround(2.0 / dt)), std::size_t{1000}});
+  auto wave_of = [&](std::size_t b0, std::size_t e0) {
+    return travelling_wave(deviation, cells_below, b0, e0, gap, dz, dt, max_lag);
+  };
+  r.wave_speed_m_s = block_statistic(
+      window, b, [&](std::size_t b0, std::size_t e0) { return wave_of(b0, e0).speed_m_s; });
+  r.wave_correlation = wave_of(0, window).correlation;
 
   // 5. Axial profiles.
   r.profile.resize(nc);
@@ -288,6 +330,8 @@ BedReport analyse_bed(const BedSampler& sampler, const WallImpulseMeter& wall,
     row.wall_pressure_pa = impulse / (r.averaged_over_s * std::numbers::pi * s.column_diameter_m *
                                       wall.bin_height_m());
     row.empty_time_share = empty / static_cast<double>(window);
+    row.solid_fraction_rms = std::sqrt(wave_square(k, 0, window));
+    row.random_suspension_rms = reference(k);
   }
 
   // 6. Validity (physics.md §5, §9).

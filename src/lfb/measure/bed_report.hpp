@@ -58,6 +58,8 @@ struct ProfileRow {
   double temperature_m2_s2 = 0.0;  // NaN where no particle ever was
   double wall_pressure_pa = 0.0;   // direct, from collisions that began in this slab
   double empty_time_share = 0.0;
+  double solid_fraction_rms = 0.0;     // rms over time about solid_fraction (voidage waves)
+  double random_suspension_rms = 0.0;  // what a homogeneous suspension of that mean would give
 };
 
 struct BedReport {
@@ -77,6 +79,15 @@ struct BedReport {
   Estimate pressure_eq19_pa, pressure_eq19_mean_speed_pa;
   Estimate batchelor_pa, ding_gidaspow_pa, wang_ge_pa;
   Estimate seen_solid_fraction, empty_slab_share;
+  /// Voidage waves: the rms over time of the cells' solid fraction, over the cells wholly below
+  /// h_e (each about its own time average), and the same for a homogeneous suspension with the
+  /// cells' mean solid fractions (random_suspension_cell_rms). NaN when no cell is wholly below.
+  Estimate wave_amplitude;
+  double random_suspension_rms = 0.0;
+  /// Their speed (+ upwards) from the cross-correlation of those cells 4 d apart
+  /// (travelling_wave), NaN when no coherent wave travels, and the correlation at its lag.
+  Estimate wave_speed_m_s;
+  double wave_correlation = 0.0;
   double mean_lid_force_n = 0.0;
   std::vector<ProfileRow> profile;
 
