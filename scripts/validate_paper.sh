@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Runs every sweep of cases/paper/ (the paper's sweep, the voidage models, paper_literal, the
-# layering case and the sensitivity sweeps) into OUT/, draws the paper's figures of each with
+# layering case, the sensitivity sweeps, the voidage waves and the bed heights) into OUT/, draws the paper's figures of each with
 # `lfb plot`, and writes the tables of docs/validation.md (OUT/validation_tables.md, made by
 # scripts/validation_tables.py).
 # A sweep that has finished (its sweep.csv exists) is not run again; an interrupted one resumes.
 #   scripts/validate_paper.sh [OUT=runs/validation] [JOBS=2]
 # On this 2-core machine it took 1 h 44 min with -j 2 (21 min of it the paper's sweep; each
-# sweep's time goes to OUT/wall_times.txt).
+# sweep's time goes to OUT/wall_times.txt) before the voidage-wave and bed-height sweeps, which
+# add about 25 and 20 min.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-runs/validation}
@@ -14,17 +15,18 @@ jobs=${2:-2}
 lfb=${LFB:-$root/build/release/lfb}
 [[ -x $lfb ]] || { echo "validate_paper.sh: $lfb not built (cmake --preset release && cmake --build --preset release)" >&2; exit 2; }
 mkdir -p "$out"
-run_sweep() {  # FILE NAME
-  local dir=$out/$2
+run_sweep() {  # FILE NAME [--set KEY=VALUE ...]
+  local file=$1 dir=$out/$2
+  shift 2
   if [[ -f $dir/sweep.csv ]]; then
-    echo "== $2: finished earlier, kept"
+    echo "== ${dir#"$out"/}: finished earlier, kept"
   else
-    echo "== $2: lfb sweep $1 ($(date +%T))"
+    echo "== ${dir#"$out"/}: lfb sweep $file $* ($(date +%T))"
     local t0=$SECONDS
-    "$lfb" sweep "$1" --out "$dir" -j "$jobs"
-    echo "$2 $((SECONDS - t0))" >>"$out/wall_times.txt"
+    "$lfb" sweep "$file" "$@" --out "$dir" -j "$jobs"
+    echo "${dir#"$out"/} $((SECONDS - t0))" >>"$out/wall_times.txt"
   fi
-  "$lfb" plot "$dir" >/dev/null || echo "== $2: lfb plot failed (the sweep itself is kept)"
+  "$lfb" plot "$dir" >/dev/null || echo "== ${dir#"$out"/}: lfb plot failed (the sweep itself is kept)"
 }
 cd "$root"
 run_sweep cases/paper/sweep.toml paper
@@ -32,5 +34,12 @@ for f in cases/paper/voidage/*.toml; do run_sweep "$f" "voidage/$(basename "$f" 
 run_sweep cases/paper/paper_literal.toml paper_literal
 run_sweep cases/paper/layering.toml layering
 for f in cases/paper/sensitivity/*.toml; do run_sweep "$f" "sensitivity/$(basename "$f" .toml)"; done
+for form in consistent paper_literal; do
+  run_sweep cases/paper/voidage_waves.toml "waves/${form}_on" --set liquid.formulation=$form
+  run_sweep cases/paper/voidage_waves.toml "waves/${form}_off" --set liquid.formulation=$form \
+    --set liquid.fluctuations=off
+done
+run_sweep cases/paper/bed_height.toml bed_height/u0.24
+run_sweep cases/paper/bed_height.toml bed_height/u0.32 --set liquid.superficial_velocity_m_s=0.32
 python3 scripts/validation_tables.py "$out" >"$out/validation_tables.md"
 echo "tables: $out/validation_tables.md"

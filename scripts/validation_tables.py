@@ -3,8 +3,8 @@
 
     python3 scripts/validation_tables.py OUT > tables.md
 
-OUT holds paper/ (the paper's sweep, the default model), paper_literal/, layering/, voidage/NAME/
-and sensitivity/NAME/, each a finished `lfb sweep` directory (sweep.csv, runs.csv,
+OUT holds paper/ (the paper's sweep, the default model), paper_literal/, layering/, voidage/NAME/,
+sensitivity/NAME/, waves/FORMULATION_FLUCTUATIONS/ and bed_height/uU/, each a finished `lfb sweep` directory (sweep.csv, runs.csv,
 point_NN/seed_S/); a sweep not there is left out or marked "not run". It also draws
 OUT/figures/voidage_models.png with gnuplot. Only the Python standard library; the homogeneous
 force balance comes from `lfb check` (LFB, else build/release/lfb).
@@ -361,6 +361,105 @@ def layering_table(directory):
                   "eps_s of the cells from the bottom, 12 mm each", "flags"], body)
 
 
+def kinematic_wave_speed(n, v_inf, eps_s):
+    """Continuity waves of a bed that follows u_sf = v_inf eps_L^n (Wallis 1969)."""
+    return n * v_inf * eps_s * (1.0 - eps_s) ** (n - 1.0)
+
+
+def mean_spread(values):
+    """Mean and seed spread (sample standard deviation) of the finite values."""
+    v = [x for x in values if x is not None and not math.isnan(x)]
+    if not v:
+        return float("nan"), float("nan")
+    m = sum(v) / len(v)
+    return m, (math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1)) if len(v) > 1 else 0.0)
+
+
+def upper_bed(summary, profile, key):
+    """Mean of `key` over the cells wholly between 0.5 h_e and 0.9 h_e."""
+    h_e = summary["bed"]["height_m"]["mean"]
+    dz = profile[1]["z_m"] - profile[0]["z_m"]
+    cells = [c[key] for c in profile if c["z_m"] - 0.5 * dz >= 0.5 * h_e and c["z_m"] + 0.5 * dz <= 0.9 * h_e]
+    return sum(cells) / len(cells) if cells else float("nan")
+
+
+def wave_runs(directory, key):
+    """{sweep value: [(summary, profile), ...]} of a sweep directory."""
+    out = {}
+    for r, summary, profile in runs_of(directory):
+        out.setdefault(float(r[key]), []).append((summary, profile))
+    return out
+
+
+def waves_tables(out, fits):
+    """The voidage-wave tables: OUT/waves/FORMULATION_FLUCTUATIONS (cases/paper/voidage_waves.toml)."""
+    main_rows, where_rows = [], []
+    for form in ("consistent", "paper_literal"):
+        for mode in ("off", "on"):
+            directory = os.path.join(out, "waves", "%s_%s" % (form, mode))
+            if not os.path.exists(os.path.join(directory, "runs.csv")):
+                continue
+            for u, runs in sorted(wave_runs(directory, U).items()):
+                def avg(f):
+                    return mean_spread([f(s, p) for s, p in runs])
+                vd = lambda s: s["voidage_diagnostics"]
+                es = avg(lambda s, p: s["bed"]["solid_fraction"]["mean"])
+                amp = avg(lambda s, p: vd(s)["wave_amplitude"]["mean"])
+                ref = avg(lambda s, p: vd(s)["random_suspension_rms"])
+                speed = avg(lambda s, p: vd(s)["wave_speed_m_s"]["mean"])
+                corr = avg(lambda s, p: vd(s)["wave_correlation"])
+                n, v_inf = fits[form]
+                main_rows.append([
+                    form, mode, fmt(u, 2), "%s ± %s" % (fmt(es[0]), fmt(es[1], 1)),
+                    fmt(avg(lambda s, p: s["bed"]["interior_solid_fraction"])[0]),
+                    fmt(avg(lambda s, p: vd(s)["seen_solid_fraction"]["mean"])[0]),
+                    fmt(force_balance(u, "liquid.formulation=%s" % form)), fmt(rz_solid_fraction(u)),
+                    fmt(amp[0], 2), fmt(ref[0], 2), fmt(amp[0] / ref[0], 2),
+                    ("%s ± %s" % (fmt(speed[0]), fmt(speed[1], 1)) if amp[0] > ref[0] and not math.isnan(speed[0])
+                     else "none") + " (corr %.2f)" % corr[0],
+                    "%s / %s" % (fmt(kinematic_wave_speed(N_RZ, V_T, es[0])), fmt(kinematic_wave_speed(n, v_inf, es[0]))),
+                    "%d/%d" % (sum(1 for s, p in runs if s["valid"]), len(runs))])
+                where_rows.append([
+                    form, mode, fmt(u, 2),
+                    "%.3f" % avg(lambda s, p: p[0]["solid_fraction"])[0],
+                    "%.3f" % avg(lambda s, p: upper_bed(s, p, "solid_fraction"))[0],
+                    "%.3f" % avg(lambda s, p: p[0]["solid_fraction_rms"])[0],
+                    "%.3f" % avg(lambda s, p: upper_bed(s, p, "solid_fraction_rms"))[0]])
+    if not main_rows:
+        return "not run\n"
+    return (table(["formulation", "fluctuations", "u_sf [m/s]", "ε_s (bed)", "interior", "seen",
+                   "force balance", "R-Z", "wave rms", "homogeneous rms", "ratio", "wave speed [m/s]",
+                   "kinematic, R-Z / the sweep fit [m/s]", "valid"], main_rows) + "\n" +
+            table(["formulation", "fluctuations", "u_sf [m/s]", "ε_s, bottom cell",
+                   "ε_s, upper bed (0.5-0.9 h_e)", "rms, bottom cell", "rms, upper bed"], where_rows))
+
+
+def bed_height_table(out):
+    """OUT/bed_height/uU (cases/paper/bed_height.toml): the bed against its particle count."""
+    rows = []
+    for name in sorted(os.listdir(os.path.join(out, "bed_height"))) if os.path.isdir(os.path.join(out, "bed_height")) else []:
+        directory = os.path.join(out, "bed_height", name)
+        if not os.path.exists(os.path.join(directory, "runs.csv")):
+            continue
+        for count, runs in sorted(wave_runs(directory, "particles.count").items()):
+            def avg(f):
+                return mean_spread([f(s, p) for s, p in runs])[0]
+            u = float(re.search(r"superficial_velocity_m_s = ([0-9.eE+-]+)",
+                                open(os.path.join(directory, "case.toml")).read()).group(1))
+            es = avg(lambda s, p: s["bed"]["solid_fraction"]["mean"])
+            rows.append([fmt(u, 2), "%d" % count, "%.3f" % avg(lambda s, p: s["bed"]["height_m"]["mean"]),
+                         "%.3f" % es, "%+.0f%%" % rel(es, rz_solid_fraction(u)),
+                         "%.3f" % avg(lambda s, p: p[0]["solid_fraction"]),
+                         "%.3f" % avg(lambda s, p: upper_bed(s, p, "solid_fraction")),
+                         "%.3f" % avg(lambda s, p: s["voidage_diagnostics"]["wave_amplitude"]["mean"]),
+                         "%.3f" % avg(lambda s, p: upper_bed(s, p, "solid_fraction_rms")),
+                         "%d/%d" % (sum(1 for s, p in runs if s["valid"]), len(runs))])
+    if not rows:
+        return "not run\n"
+    return table(["u_sf [m/s]", "particles", "h_e [m]", "ε_s (bed)", "vs R-Z", "ε_s, bottom cell",
+                  "ε_s, upper bed", "wave rms (bed)", "rms, upper bed", "valid"], rows)
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "runs/validation"
     base = read_sweep(os.path.join(out, "paper"))
@@ -400,6 +499,12 @@ def main():
         print(side_by_side(base, lit, "consistent", "paper_literal"))
     print("### Sensitivity\n")
     print(sensitivity_table(out, base))
+    fits = {"consistent": fit_rz(base, 0.12)[:2]}
+    fits["paper_literal"] = fit_rz(lit, 0.12)[:2] if lit is not None else (float("nan"),) * 2
+    print("### Voidage waves (cases/paper/voidage_waves.toml)\n")
+    print(waves_tables(out, fits))
+    print("### Bed height (cases/paper/bed_height.toml)\n")
+    print(bed_height_table(out))
 
 
 if __name__ == "__main__":

@@ -21,6 +21,18 @@ namespace lfb {
 namespace {
 const Column kColumn{0.04, 0.48};  // the paper's column (physics.md §1)
 constexpr double kDiameter = 0.008, kCell = 0.012;
+
+// The report of bed snapshots taken every 0.01 s, with no wall contacts.
+BedReport report_of(const BedSampler& sampler, std::size_t particles) {
+  WallImpulseMeterSettings ws;
+  ws.column_height_m = kColumn.height_m;
+  BedReportSettings s;
+  s.particle_count = particles;
+  s.particle_diameter_m = kDiameter;
+  s.particle_density_kg_m3 = 2500.0;
+  s.column_diameter_m = kColumn.diameter_m;
+  return analyse_bed(sampler, WallImpulseMeter(ws), s);
+}
 }  // namespace
 
 TEST(VoidageWaves, PercusYevickStructureFactorIsOneForAnIdealGasAndFallsWithCrowding) {
@@ -75,17 +87,9 @@ TEST(VoidageWaves, TheReportGivesEachCellsFluctuationAboutItsMean) {
   cells_b.update(b);
 
   BedSampler sampler(kColumn, kCell);
-  WallImpulseMeterSettings ws;
-  ws.column_height_m = kColumn.height_m;
-  const WallImpulseMeter wall(ws);  // no wall contacts
   for (int j = 0; j < 400; ++j)
     sampler.sample(j % 2 == 0 ? a : b, 0.01 * j, 0.0, {});
-  BedReportSettings s;
-  s.particle_count = 100;
-  s.particle_diameter_m = kDiameter;
-  s.particle_density_kg_m3 = 2500.0;
-  s.column_diameter_m = kColumn.diameter_m;
-  const BedReport r = analyse_bed(sampler, wall, s);
+  const BedReport r = report_of(sampler, 100);
 
   std::vector<double> phi;
   for (const ProfileRow& row : r.profile)
@@ -110,6 +114,26 @@ TEST(VoidageWaves, TheReportGivesEachCellsFluctuationAboutItsMean) {
   ASSERT_GT(below, 3);
   EXPECT_NEAR(r.wave_amplitude.mean, std::sqrt(sq / below), 1e-9);
   EXPECT_NEAR(r.random_suspension_rms, std::sqrt(reference_sq / below), 1e-12);
+}
+
+// One sphere rising at 0.1 m/s through a resting dilute bed (and starting again from the bottom
+// when it reaches 0.18 m): the cells it crosses correlate at the lag of its speed, but their
+// fluctuation is far below a suspension's, so the report times no wave.
+TEST(VoidageWaves, OneSphereRisingThroughTheBedIsNoWave) {
+  const Particles resting = insert_random(kColumn, {60, kDiameter, 2500.0, 3, 0.0, 0.2});
+  BedSampler sampler(kColumn, kCell);
+  Particles p = resting;
+  for (int j = 0; j < 1600; ++j) {
+    p.z[0] = 0.02 + std::fmod(0.1 * 0.01 * j, 0.16);
+    sampler.sample(p, 0.01 * j, 0.0, {});
+  }
+  const BedReport r = report_of(sampler, 60);
+  std::printf("amplitude %.4f, homogeneous %.4f, correlation %.2f, speed %g\n",
+              r.wave_amplitude.mean, r.random_suspension_rms, r.wave_correlation,
+              r.wave_speed_m_s.mean);
+  EXPECT_GT(r.wave_correlation, 0.3);
+  EXPECT_LT(r.wave_amplitude.mean, r.random_suspension_rms);
+  EXPECT_TRUE(std::isnan(r.wave_speed_m_s.mean));
 }
 
 // Waves made to order: a wave train (eight sines of 0.8-1.2 Hz, random phases, so that its phase

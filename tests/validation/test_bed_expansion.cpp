@@ -7,11 +7,11 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <vector>
 
 #include "lfb/fluid/force_balance.hpp"
 #include "lfb/geometry/insertion.hpp"
+#include "lfb/measure/bed_profile.hpp"
 #include "lfb/sim/bed_measurement.hpp"
 #include "lfb/sim/simulation.hpp"
 
@@ -26,8 +26,9 @@ struct BedProfile {
   double top_m = 0.0;                  // where the profile falls under 80% of its peak
 };
 
-// Runs the paper's case and averages the cell profile over [settle_s, end_s]. Interior: the
-// cells from 2 d above the bottom to 2 d below the first cell under 80% of the peak.
+// Runs the paper's case and averages the cell profile over [settle_s, end_s]. Interior: physics.md
+// §5's, as the report computes it (bed_height_from_profile): the cells wholly 2 d above the bottom
+// and wholly 2 d below the first cell under 80% of the peak.
 BedProfile run_bed(double u_sf, BuoyancyDragFormulation formulation, double settle_s,
                    double end_s) {
   Case c;
@@ -53,19 +54,10 @@ BedProfile run_bed(double u_sf, BuoyancyDragFormulation formulation, double sett
   for (double& v : b.solid_fraction)
     v /= samples;
   b.seen /= samples;
-  const double h = cells.cell_height_m();
-  const auto peak = std::max_element(b.solid_fraction.begin(), b.solid_fraction.end());
-  std::size_t top = static_cast<std::size_t>(peak - b.solid_fraction.begin());
-  while (top < b.solid_fraction.size() && b.solid_fraction[top] >= 0.8 * *peak)
-    ++top;
-  b.top_m = static_cast<double>(top) * h;
-  double sum = 0.0;
-  int n = 0;
-  for (std::size_t k = 0; k < top; ++k) {
-    const double z = (static_cast<double>(k) + 0.5) * h;
-    if (z >= 0.016 && z <= b.top_m - 0.016) sum += b.solid_fraction[k], ++n;
-  }
-  b.interior = n > 0 ? sum / n : *peak;
+  const BedProfileHeight bed =
+      bed_height_from_profile(b.solid_fraction, cells.cell_height_m(), c.particles.diameter_m);
+  b.interior = bed.interior_solid_fraction;
+  b.top_m = static_cast<double>(bed.surface_cell) * cells.cell_height_m();
   return b;
 }
 
@@ -109,14 +101,18 @@ TEST_P(BedExpansionAbove, InteriorMatchesTheHomogeneousForceBalance) {
   }
 }
 
-// With the default 3-D particle kernel (self left out) two cases miss the 0.03 by a little and are
-// not tested until they meet it: 0.08 consistent (interior 0.582 against 0.548) and 0.16
-// paper-literal (0.507 against 0.475); leaving the particle out biases dense beds low (its
-// correlation hole). The axial kernel meets 0.08 (0.561) but misses 0.16 by 0.06 (0.335, a frozen
-// plug on top). Issue 3's note has the table.
+// With the default 3-D particle kernel (self left out) one case misses the 0.03 by a little and is
+// not tested until it meets it: 0.08 consistent, interior 0.580 against 0.548 here (0.571-0.587
+// over 3 seeds x 30 s at the paper's time step): the bed stays packed, since the kernel has the
+// particles of a dense bed see less solid than there is (0.523; its correlation hole and the bed's
+// surface). The axial kernel meets 0.08 (0.561) but misses 0.16 by 0.06 (0.335, a frozen plug on
+// top). docs/validation.md ("Voidage waves") has these velocities over 3 seeds x 30 s at the
+// paper's time step, both formulations, fluctuations on and off, with the waves' amplitude.
 INSTANTIATE_TEST_SUITE_P(PaperCase, BedExpansionAbove,
                          ::testing::Values(std::pair{0.08, BuoyancyDragFormulation::paper_literal},
-                                           std::pair{0.16, BuoyancyDragFormulation::consistent}));
+                                           std::pair{0.16, BuoyancyDragFormulation::consistent},
+                                           std::pair{0.16,
+                                                     BuoyancyDragFormulation::paper_literal}));
 
 // The validity flag of physics.md §5/§9 sees the artefact: with a wide axial kernel (σ_ε = 2 d;
 // physics.md §9: σ_ε ≥ 1.5 d freezes dense beds into packed blocks) and no fluctuations, the bed

@@ -280,14 +280,17 @@ BedReport analyse_bed(const BedSampler& sampler, const WallImpulseMeter& wall,
   auto reference = [&](std::size_t k) {
     return random_suspension_cell_rms(phi[k], s.column_diameter_m, dz, d);
   };
+  // The cells wholly below h_e are the lowest `cells_below`.
   std::size_t cells_below = 0;
+  while (cells_below < nc && below(cells_below, dz) == 1.0)
+    ++cells_below;
   double reference_square = 0.0;
-  for (std::size_t k = 0; k < nc; ++k)
-    if (below(k, dz) == 1.0) ++cells_below, reference_square += reference(k) * reference(k);
+  for (std::size_t k = 0; k < cells_below; ++k)
+    reference_square += reference(k) * reference(k);
   r.wave_amplitude = block_statistic(window, b, [&](std::size_t b0, std::size_t e0) {
     double sq = 0.0;
-    for (std::size_t k = 0; k < nc; ++k)
-      if (below(k, dz) == 1.0) sq += wave_square(k, b0, e0);
+    for (std::size_t k = 0; k < cells_below; ++k)
+      sq += wave_square(k, b0, e0);
     return cells_below > 0 ? std::sqrt(sq / static_cast<double>(cells_below)) : kNaN;
   });
   r.random_suspension_rms =
@@ -309,6 +312,13 @@ BedReport analyse_bed(const BedSampler& sampler, const WallImpulseMeter& wall,
   r.wave_speed_m_s = block_statistic(
       window, b, [&](std::size_t b0, std::size_t e0) { return wave_of(b0, e0).speed_m_s; });
   r.wave_correlation = wave_of(0, window).correlation;
+  // No waves to time where the cells fluctuate no more than a homogeneous suspension's would (a
+  // packed bed's creep, say, may still correlate).
+  if (!(r.wave_amplitude.mean > r.random_suspension_rms)) {
+    r.wave_speed_m_s.mean = kNaN;
+    r.wave_speed_m_s.standard_error = kNaN;
+    r.wave_speed_m_s.reliable = false;
+  }
 
   // 5. Axial profiles.
   r.profile.resize(nc);

@@ -84,8 +84,9 @@ struct BedReport {
   /// cells' mean solid fractions (random_suspension_cell_rms). NaN when no cell is wholly below.
   Estimate wave_amplitude;
   double random_suspension_rms = 0.0;
-  /// Their speed (+ upwards) from the cross-correlation of those cells 4 d apart
-  /// (travelling_wave), NaN when no coherent wave travels, and the correlation at its lag.
+  /// Their speed (+ upwards) from the cross-correlation of those cells 3 d apart
+  /// (travelling_wave), and the correlation at its lag; NaN when no coherent wave travels or the
+  /// amplitude is not above random_suspension_rms (nothing but noise to time).
   Estimate wave_speed_m_s;
   double wave_correlation = 0.0;
   double mean_lid_force_n = 0.0;
