@@ -1,9 +1,9 @@
 #pragma once
-// The reference against which voidage waves are told from noise (physics.md §5, diagnostics of
-// the voidage model): how much the solid fraction of one axial cell fluctuates in time when the
-// bed is a homogeneous suspension, with no waves at all. A cell holds about ten particles in the
-// paper's case, so its solid fraction would fluctuate by ~0.02 even then; waves show as an rms
-// several times that (docs/theory.md §6.6).
+// Voidage waves (physics.md §5, diagnostics of the voidage model; docs/theory.md §6.6): the
+// reference against which they are told from noise, how much the solid fraction of one axial cell
+// fluctuates in time when the bed is a homogeneous suspension with no waves at all (a cell holds
+// about ten particles in the paper's case, so ~0.02 even then; waves show as an rms several times
+// that), and their speed from the cross-correlation of cells along the column.
 
 #include <cstddef>
 #include <span>
