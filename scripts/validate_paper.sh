@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs every sweep of cases/paper/ (the paper's sweep, the voidage models, paper_literal, the
-# layering case, the sensitivity sweeps, the voidage waves and the bed heights) into OUT/, draws the paper's figures of each with
-# `lfb plot`, and writes the tables of docs/validation.md (OUT/validation_tables.md, made by
-# scripts/validation_tables.py).
+# layering case, the sensitivity sweeps, the voidage waves and the bed heights) into OUT/, draws
+# the paper's figures of each with `lfb plot`, and writes the tables of docs/validation.md
+# (OUT/validation_tables.md, made by scripts/validation_tables.py).
 # A sweep that has finished (its sweep.csv exists) is not run again; an interrupted one resumes.
 #   scripts/validate_paper.sh [OUT=runs/validation] [JOBS=2]
 # On this 2-core machine it took 1 h 44 min with -j 2 (21 min of it the paper's sweep; each

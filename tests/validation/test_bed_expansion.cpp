@@ -105,9 +105,10 @@ TEST_P(BedExpansionAbove, InteriorMatchesTheHomogeneousForceBalance) {
 // not tested until it meets it: 0.08 consistent, interior 0.580 against 0.548 here (0.571-0.587
 // over 3 seeds x 30 s at the paper's time step): the bed stays packed, since the kernel has the
 // particles of a dense bed see less solid than there is (0.523; its correlation hole and the bed's
-// surface). The axial kernel meets 0.08 (0.561) but misses 0.16 by 0.06 (0.335, a frozen plug on
-// top). docs/validation.md ("Voidage waves") has these velocities over 3 seeds x 30 s at the
-// paper's time step, both formulations, fluctuations on and off, with the waves' amplitude.
+// surface). The axial kernel met 0.08 (0.561) but missed 0.16 by 0.06 (0.335, a frozen plug on
+// top), by this test's earlier, looser interior (cells centred 2 d clear). docs/validation.md
+// ("Voidage waves") has these velocities over 3 seeds x 30 s at the paper's time step, both
+// formulations, fluctuations on and off, with the waves' amplitude.
 INSTANTIATE_TEST_SUITE_P(PaperCase, BedExpansionAbove,
                          ::testing::Values(std::pair{0.08, BuoyancyDragFormulation::paper_literal},
                                            std::pair{0.16, BuoyancyDragFormulation::consistent},
