@@ -4,10 +4,11 @@
     python3 scripts/validation_tables.py OUT > tables.md
 
 OUT holds paper/ (the paper's sweep, the default model), paper_literal/, layering/, voidage/NAME/,
-sensitivity/NAME/, waves/FORMULATION_FLUCTUATIONS/ and bed_height/uU/, each a finished `lfb sweep` directory (sweep.csv, runs.csv,
-point_NN/seed_S/); a sweep not there is left out or marked "not run". It also draws
-OUT/figures/voidage_models.png with gnuplot. Only the Python standard library; the homogeneous
-force balance comes from `lfb check` (LFB, else build/release/lfb).
+sensitivity/NAME/, waves/FORMULATION_FLUCTUATIONS/ and bed_height/uU/, each a finished
+`lfb sweep` directory (sweep.csv, runs.csv, point_NN/seed_S/); a sweep not there is left out or
+marked "not run". It also draws OUT/figures/voidage_models.png with gnuplot. Only the Python
+standard library; the homogeneous force balance comes from `lfb check` (LFB, else
+build/release/lfb).
 """
 import csv
 import json
