@@ -7,7 +7,7 @@
 #   scripts/validate_paper.sh [OUT=runs/validation] [JOBS=2]
 # On this 2-core machine it took 1 h 44 min with -j 2 (21 min of it the paper's sweep; each
 # sweep's time goes to OUT/wall_times.txt) before the voidage-wave and bed-height sweeps, which
-# add about 25 and 20 min.
+# add about 25 and 8 min.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-runs/validation}

@@ -309,9 +309,11 @@ BedReport analyse_bed(const BedSampler& sampler, const WallImpulseMeter& wall,
   auto wave_of = [&](std::size_t b0, std::size_t e0) {
     return travelling_wave(deviation, cells_below, b0, e0, gap, dz, dt, max_lag);
   };
-  r.wave_speed_m_s = block_statistic(
-      window, b, [&](std::size_t b0, std::size_t e0) { return wave_of(b0, e0).speed_m_s; });
-  r.wave_correlation = wave_of(0, window).correlation;
+  const TravellingWave whole = wave_of(0, window);  // once: block_statistic asks for it too
+  r.wave_speed_m_s = block_statistic(window, b, [&](std::size_t b0, std::size_t e0) {
+    return b0 == 0 && e0 == window ? whole.speed_m_s : wave_of(b0, e0).speed_m_s;
+  });
+  r.wave_correlation = whole.correlation;
   // No waves to time where the cells fluctuate no more than a homogeneous suspension's would (a
   // packed bed's creep, say, may still correlate).
   if (!(r.wave_amplitude.mean > r.random_suspension_rms)) {
