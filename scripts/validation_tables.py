@@ -4,7 +4,7 @@
     python3 scripts/validation_tables.py OUT > tables.md
 
 OUT holds paper/ (the paper's sweep, the default model), paper_literal/, layering/, voidage/NAME/,
-sensitivity/NAME/, waves/FORMULATION_FLUCTUATIONS/ and bed_height/uU/, each a finished
+sensitivity/NAME/, waves/FORMULATION_FLUCTUATIONS/, bed_height/uU/, volume_flux/ and volume_flux_models/NAME/, each a finished
 `lfb sweep` directory (sweep.csv, runs.csv, point_NN/seed_S/); a sweep not there is left out or
 marked "not run". It also draws OUT/figures/voidage_models.png with gnuplot. Only the Python
 standard library; the homogeneous force balance comes from `lfb check` (LFB, else
@@ -435,6 +435,84 @@ def waves_tables(out, fits):
                    "ε_s, upper bed (0.5-0.9 h_e)", "rms, bottom cell", "rms, upper bed"], where_rows))
 
 
+def continuity_tables(out, base):
+    """OUT/volume_flux (cases/paper/volume_flux.toml, the liquid's 1-D continuity) against the
+    default sweep, and its waves against OUT/waves/consistent_on at the points both ran."""
+    directory = os.path.join(out, "volume_flux")
+    vf = read_sweep(directory)
+    if vf is None:
+        return "not run\n"
+    warnings = run_warnings(directory)
+    by_u = {r[U]: r for r in base}
+    body = []
+    for r in vf:
+        u = r[U]
+        b = by_u.get(u)
+        rz = rz_solid_fraction(u)
+        body.append([fmt(u, 2),
+                     "%s (%+.1f%%)" % (fmt(b["bed.solid_fraction"]), rel(b["bed.solid_fraction"], rz)) if b else "-",
+                     "%s (%+.1f%%)" % (pm(r, "bed.solid_fraction"), rel(r["bed.solid_fraction"], rz)),
+                     fmt(r["voidage_diagnostics.seen_solid_fraction"]), fmt(force_balance(u)), fmt(rz),
+                     "%s / %s" % (fmt(b["granular_temperature_m2_s2"]), fmt(r["granular_temperature_m2_s2"])) if b else "-",
+                     "%s / %s" % (fmt(b["granular_pressure_pa.direct"]), fmt(r["granular_pressure_pa.direct"])) if b else "-",
+                     "%d/%d" % (r["valid_runs"], r["seeds"]), "; ".join(warnings.get(u, [])) or "none"])
+    devs = [abs(rel(r["bed.solid_fraction"], rz_solid_fraction(r[U]))) for r in vf]
+    text = table(["u_sf [m/s]", "ε_s default (vs R-Z)", "ε_s volume_flux (vs R-Z)", "seen", "force balance",
+                  "R-Z", "θ [m²/s²] default / volume_flux", "P direct [Pa] default / volume_flux",
+                  "valid runs", "flags"], body)
+    text += "\n- largest deviation from Richardson–Zaki: %.1f%% (default %.1f%%)\n" % (
+        max(devs), max(abs(rel(r["bed.solid_fraction"], rz_solid_fraction(r[U]))) for r in base))
+    text += fit_lines(vf) + "\n"
+    waves_dir = os.path.join(out, "waves", "consistent_on")
+    if not os.path.exists(os.path.join(waves_dir, "runs.csv")):
+        return text
+    rows = []
+    flux_runs, base_runs = wave_runs(directory, U), wave_runs(waves_dir, U)
+    for u in sorted(set(flux_runs) & set(base_runs)):
+        cells = [fmt(u, 2)]
+        for f in (lambda s, p: s["voidage_diagnostics"]["wave_amplitude"]["mean"],
+                  lambda s, p: s["voidage_diagnostics"]["wave_speed_m_s"]["mean"],
+                  lambda s, p: p[0]["solid_fraction"],
+                  lambda s, p: upper_bed(s, p, "solid_fraction"),
+                  lambda s, p: upper_bed(s, p, "solid_fraction_rms")):
+            a = mean_spread([f(s, p) for s, p in base_runs[u]])[0]
+            b = mean_spread([f(s, p) for s, p in flux_runs[u]])[0]
+            cells.append("%s / %s" % (fmt(a), fmt(b)))
+        rows.append(cells)
+    text += "(each cell: Eq. 11 / volume_flux, means of the seeds)\n\n" + table(
+        ["u_sf [m/s]", "wave rms", "wave speed [m/s]", "ε_s, bottom cell", "ε_s, upper bed (0.5-0.9 h_e)",
+         "rms, upper bed"], rows)
+    return text
+
+
+def continuity_models_table(out):
+    """OUT/volume_flux_models/NAME (cases/paper/volume_flux_models.toml with liquid.voidage=NAME)
+    against Richardson-Zaki, with Eq. 11's deviation for the same model (OUT/voidage/, the axial
+    kernel's the 1 d one) in brackets when that sweep is in OUT."""
+    directory = os.path.join(out, "volume_flux_models")
+    names = sorted(os.listdir(directory)) if os.path.isdir(directory) else []
+    eq11_dirs = {"ring_cells": "ring_cells", "own_cell": "own_cell", "axial_kernel": "axial_kernel_1d"}
+    body, us = [], None
+    for name in names:
+        rows = read_sweep(os.path.join(directory, name))
+        if rows is None:
+            continue
+        us = [r[U] for r in rows]
+        eq11 = read_sweep(os.path.join(out, "voidage", eq11_dirs.get(name, name)))
+        eq11_by_u = {r[U]: r for r in eq11} if eq11 else {}
+        cells = [name.replace("_", " ")]
+        for r in rows:
+            dev = "%+.0f" % rel(r["bed.solid_fraction"], rz_solid_fraction(r[U]))
+            o = eq11_by_u.get(r[U])
+            cells.append(dev + (" (%+.0f)" % rel(o["bed.solid_fraction"], rz_solid_fraction(r[U])) if o else ""))
+        cells.append("%d of %d" % (sum(1 for r in rows if r["valid_runs"] < r["seeds"]), len(rows)))
+        body.append(cells)
+    if not body:
+        return "not run\n"
+    return ("(each cell: volume_flux (Eq. 11) against Richardson–Zaki [%])\n\n" +
+            table(["model"] + ["%.2f" % u for u in us] + ["points with a flagged run"], body))
+
+
 def bed_height_table(out):
     """OUT/bed_height/uU (cases/paper/bed_height.toml): the bed against its particle count."""
     rows = []
@@ -445,10 +523,11 @@ def bed_height_table(out):
         for count, runs in sorted(wave_runs(directory, "particles.count").items()):
             def avg(f):
                 return mean_spread([f(s, p) for s, p in runs])[0]
-            u = float(re.search(r"superficial_velocity_m_s = ([0-9.eE+-]+)",
-                                open(os.path.join(directory, "case.toml")).read()).group(1))
+            case = open(os.path.join(directory, "case.toml")).read()
+            u = float(re.search(r"superficial_velocity_m_s = ([0-9.eE+-]+)", case).group(1))
+            mean = "volume_flux" if 'mean_velocity = "volume_flux"' in case else "Eq. 11"
             es = avg(lambda s, p: s["bed"]["solid_fraction"]["mean"])
-            rows.append([fmt(u, 2), "%d" % count, "%.3f" % avg(lambda s, p: s["bed"]["height_m"]["mean"]),
+            rows.append([fmt(u, 2), mean, "%d" % count, "%.3f" % avg(lambda s, p: s["bed"]["height_m"]["mean"]),
                          "%.3f" % es, "%+.0f%%" % rel(es, rz_solid_fraction(u)),
                          "%.3f" % avg(lambda s, p: p[0]["solid_fraction"]),
                          "%.3f" % avg(lambda s, p: upper_bed(s, p, "solid_fraction")),
@@ -457,7 +536,7 @@ def bed_height_table(out):
                          "%d/%d" % (sum(1 for s, p in runs if s["valid"]), len(runs))])
     if not rows:
         return "not run\n"
-    return table(["u_sf [m/s]", "particles", "h_e [m]", "ε_s (bed)", "vs R-Z", "ε_s, bottom cell",
+    return table(["u_sf [m/s]", "liquid mean velocity", "particles", "h_e [m]", "ε_s (bed)", "vs R-Z", "ε_s, bottom cell",
                   "ε_s, upper bed", "wave rms (bed)", "rms, upper bed", "valid"], rows)
 
 
@@ -506,6 +585,9 @@ def main():
     print(waves_tables(out, fits))
     print("### Bed height (cases/paper/bed_height.toml)\n")
     print(bed_height_table(out))
+    print("### The liquid's continuity (cases/paper/volume_flux.toml)\n")
+    print(continuity_tables(out, base))
+    print(continuity_models_table(out))
 
 
 if __name__ == "__main__":

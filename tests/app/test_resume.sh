@@ -81,10 +81,12 @@ same "$work/ref" "$work/stopped"
 
 # The contact memory and the other liquid modes through a checkpoint: wet restitution (a damping
 # per contact), friction (tangential springs, rotation), the drag coefficient held per interval,
-# the paper's redrawn fluctuations. Stopped by SIGINT after two checkpoints, resumed.
+# the paper's redrawn fluctuations, the liquid's flux from the solids'. Stopped by SIGINT after two
+# checkpoints, resumed.
 modes=(--set time.duration_s=1.0 --set output.checkpoint_interval_s=0.05 --quiet
        --set contact.restitution_model=\"wet\" --set contact.friction_coefficient=0.3
-       --set liquid.drag_coefficient_update=\"interval\" --set liquid.fluctuations=\"redraw\")
+       --set liquid.drag_coefficient_update=\"interval\" --set liquid.fluctuations=\"redraw\"
+       --set liquid.mean_velocity=\"volume_flux\")
 "$lfb" run --out "$work/modes_ref" "${modes[@]}"
 interrupt_after_two_checkpoints "$work/modes" "${modes[@]}"
 # One byte of the newest checkpoint flipped in the middle (its size stays right): the checksum

@@ -176,6 +176,54 @@ TEST(LiquidModel, DragCoefficientFrozenForTheIntervalScalesAsTheSlipSquared) {
   }
 }
 
+// The volume-flux reading of the liquid's mean velocity (1-D continuity of both phases): a block
+// of spheres rising at v pushes the liquid aside, ε_L ū_z = u_sf − ε_s v; at rest, and with the
+// interstitial reading (Eq. 11) always, ū_z = u_sf/ε_L.
+TEST(LiquidModel, RisingSolidsSlowTheLiquidByTheVolumeTheyCarry) {
+  const Column column{0.04, 0.48};
+  LiquidSettings flux = paper_liquid(0.2), eq11 = paper_liquid(0.2);
+  for (auto* s : {&flux, &eq11}) {
+    s->fluctuations = FluctuationProcess::off;
+    s->voidage = VoidageChoice::axial_kernel;
+  }
+  flux.mean_velocity = MeanLiquidVelocity::volume_flux;
+  // A block of the column's middle, far (> 10 σ_ε) from the bottom and the lid.
+  Particles p = insert_random(Column{0.04, 0.1}, {150, 0.008, 2500, 4});
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.z[i] += 0.19;
+  const double v = 0.05, buoyancy = 998.2 * M_PI / 6 * std::pow(0.008, 3) * 9.81;
+  auto drag_z = [&](const LiquidSettings& s) {
+    LiquidModel m(s, column, 0.008, 2500, 9.81, 1);
+    Particles q = p;
+    m.update_interval(q, 0, 1e-5);
+    m.add_forces(q);
+    for (std::size_t i = 0; i < q.size(); ++i)
+      q.fz[i] -= buoyancy;
+    return std::pair{q.fz, m.seen_solid_fraction()};
+  };
+  const DiFeliceDrag closure{998.2, 1.002e-3,
+                             LiquidModel(eq11, column, 0.008, 2500, 9.81, 1).constants().cd_factor};
+  for (double speed : {0.0, v}) {
+    for (std::size_t i = 0; i < p.size(); ++i)
+      p.vz[i] = speed;
+    const auto [f_flux, seen] = drag_z(flux);
+    const auto [f_eq11, seen11] = drag_z(eq11);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double eps = 1.0 - seen[i];
+      ASSERT_GT(seen[i], 0.0) << "inside the block";
+      const double w_flux = (0.2 - seen[i] * speed) / eps - speed, w_eq11 = 0.2 / eps - speed;
+      // The consistent formulation divides the closure's force by ε_L (physics.md §2).
+      EXPECT_NEAR(f_flux[i], closure.force({0, 0, w_flux}, eps, 0.008).z / eps, 1e-9 * f_flux[i]);
+      EXPECT_NEAR(f_eq11[i], closure.force({0, 0, w_eq11}, eps, 0.008).z / eps, 1e-9 * f_eq11[i]);
+      if (speed == 0.0) {
+        EXPECT_DOUBLE_EQ(f_flux[i], f_eq11[i]);
+      } else {
+        EXPECT_LT(f_flux[i], f_eq11[i]);
+      }
+    }
+  }
+}
+
 }  // namespace lfb
 
 namespace lfb {

@@ -71,6 +71,48 @@ TEST(AxialKernelVoidage, KeepsAUniformProfileAndSpreadsAPeak) {
   EXPECT_DOUBLE_EQ(AxialKernelVoidage::interpolate({0.1, 0.3}, 0.012, 0.001), 0.1);
 }
 
+// The cells' solid volume flux is the volume-weighted axial velocity: summed over the cells it is
+// Σ V_i v_z,i, and a block of spheres moving together at v carries ε_s v through every cell.
+TEST(AxialCells, SolidFluxIsTheVolumeOfEachCellTimesItsSpheresVelocity) {
+  const Column column{0.04, 0.1};
+  Particles p = insert_random(column, {120, 0.008, 2500, 3});
+  CounterRng rng(5, RandomPurpose::test, 0, 0);
+  double expected = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.vz[i] = 0.2 * rng.normal();
+    expected += std::numbers::pi / 6 * std::pow(0.008, 3) * p.vz[i];
+  }
+  AxialCells cells(column, 0.0048);  // cells thinner than a sphere: most are cut by two faces
+  cells.update(p);
+  const double cell_volume = column.cross_section_m2() * cells.cell_height_m();
+  double sum = 0.0;
+  for (double j : cells.solid_volume_fluxes())
+    sum += j * cell_volume;
+  EXPECT_NEAR(sum, expected, 1e-12 * std::abs(expected));
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.vz[i] = -0.05;
+  cells.update(p);
+  for (std::size_t k = 0; k < cells.count(); ++k)
+    EXPECT_NEAR(cells.solid_volume_fluxes()[k], -0.05 * cells.solid_fraction(k), 1e-15) << k;
+}
+
+// A flux smoothed with odd images keeps its value in the column's middle and falls to zero at the
+// bottom and the lid, through which no solid passes, as the odd continuation of a uniform flux
+// convolved with the Gaussian does: j erf(z / (σ √2)). On cells of σ/8 the sum is the integral to
+// the midpoint rule's error at the step, about (h/σ)²/24 = 7e-4 of j.
+TEST(AxialKernelVoidage, SmoothsAFluxToZeroAtTheEnds) {
+  const double h = 0.001, sigma = 0.008;
+  const std::vector<double> flat(480, 0.3);
+  const auto odd = AxialKernelVoidage::smooth(flat, h, sigma, AxialKernelVoidage::Images::odd);
+  const auto even = AxialKernelVoidage::smooth(flat, h, sigma);
+  for (std::size_t k = 0; k < flat.size(); ++k) {
+    const double z = (static_cast<double>(k) + 0.5) * h;
+    const double wall = std::min(z, 0.48 - z);  // distance to the nearer end
+    EXPECT_NEAR(odd[k], 0.3 * std::erf(wall / (sigma * std::sqrt(2.0))), 1e-3 * 0.3) << "z = " << z;
+    EXPECT_NEAR(even[k], 0.3, 1e-12);
+  }
+}
+
 // The 3-D kernel sees the bulk solid fraction in the middle of a random bed, corrected near the
 // walls by the share of the kernel that lies inside the column.
 TEST(ParticleKernelVoidage, SeesTheBulkFractionAndCorrectsForTheWalls) {

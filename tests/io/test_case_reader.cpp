@@ -126,7 +126,7 @@ TEST(CaseReader, MeasureAndDragReadingsReadBack) {
   const Case c = parse_case(
       "[measure]\nsample_interval_s = 0.02\nradial_distribution = \"lun_savage\"\n"
       "[output]\ncollisions = true\n[liquid]\ndrag_closure = \"beetstra\"\n"
-      "drag_coefficient_update = \"interval\"\n",
+      "drag_coefficient_update = \"interval\"\nmean_velocity = \"volume_flux\"\n",
       "case.toml");
   const Case back = parse_case(to_toml(c), "case.toml");
   EXPECT_DOUBLE_EQ(back.measure.sample_interval_s, 0.02);
@@ -134,6 +134,9 @@ TEST(CaseReader, MeasureAndDragReadingsReadBack) {
   EXPECT_TRUE(back.output.collisions);
   EXPECT_EQ(back.liquid.drag, DragClosure::beetstra);
   EXPECT_EQ(back.liquid.drag_coefficient_update, DragCoefficientUpdate::interval);
+  EXPECT_EQ(back.liquid.mean_velocity, MeanLiquidVelocity::volume_flux);
+  expect_refused("[liquid]\nmean_velocity = \"superficial\"\n", "liquid.mean_velocity",
+                 "volume_flux");
   expect_refused("[measure]\nsample_interval_s = 1e-6\n", "measure.sample_interval_s",
                  "at least one time step");
   expect_refused("[measure]\nradial_distribution = \"enskog\"\n", "measure.radial_distribution",

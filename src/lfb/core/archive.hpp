@@ -29,8 +29,9 @@ inline std::uint64_t fnv1a64(std::string_view bytes) {
 
 /// The first 8 bytes of a checkpoint; the digit is the format, raised when the layout changes
 /// (2: the wall meter keeps only its open contacts; 3: the neighbour lists say whether they are
-/// half or full; 4: the neighbour cells are not saved).
-inline constexpr char kCheckpointMagic[] = "LFBCKPT4";
+/// half or full; 4: the neighbour cells are not saved; 5: the liquid model keeps the liquid flux
+/// each particle sees).
+inline constexpr char kCheckpointMagic[] = "LFBCKPT5";
 
 class ArchiveWriter {
  public:

@@ -18,6 +18,7 @@ namespace {
 // Random streams of the fluctuation: the Ornstein-Uhlenbeck increments are keyed by step, the
 // paper's redraws by interval; the top bit keeps the two apart.
 constexpr std::uint64_t kRedrawStream = std::uint64_t{1} << 63;
+
 }  // namespace
 
 LiquidModel::LiquidModel(const LiquidSettings& s, const Column& column, double d, double rho_p,
@@ -87,8 +88,9 @@ double LiquidModel::liquid_fraction(std::size_t i) const {
 }
 
 Vec3 LiquidModel::slip(const Particles& p, std::size_t i, double eps) const {
-  // Eq. 10-11: u = (u'_x, u'_y, u_sf/ε_L + u'_z); slip w = u − v.
-  return {ux_[i] - p.vx[i], uy_[i] - p.vy[i], s_.superficial_velocity_m_s / eps + uz_[i] - p.vz[i]};
+  // Eq. 10-11: u = (u'_x, u'_y, u_sf/ε_L + u'_z), or (u_sf − j_s)/ε_L + u'_z; slip w = u − v.
+  const double flux = liquid_flux_.empty() ? s_.superficial_velocity_m_s : liquid_flux_[i];
+  return {ux_[i] - p.vx[i], uy_[i] - p.vy[i], flux / eps + uz_[i] - p.vz[i]};
 }
 
 void LiquidModel::update_interval(const Particles& p, std::uint64_t interval, double dt_s) {
@@ -98,6 +100,18 @@ void LiquidModel::update_interval(const Particles& p, std::uint64_t interval, do
   const bool first = ux_.size() != n;
   for (auto* a : {&sx_, &sz_, &decay_, &log_eps_})
     a->resize(n);
+  if (s_.mean_velocity == MeanLiquidVelocity::volume_flux) {
+    liquid_flux_.resize(n);
+    // 1-D continuity of both phases: ε_L ū_z + j_s = u_sf at every height, j_s the cells' solid
+    // volume flux smoothed along z as the axial kernel smooths the voidage (σ_ε; odd images, no
+    // solid crosses the bottom or the lid) and read at the particle's height.
+    const double h = cells_.cell_height_m();
+    const auto flux = AxialKernelVoidage::smooth(
+        cells_.solid_volume_fluxes(), h, s_.voidage_sigma_m, AxialKernelVoidage::Images::odd);
+    for (std::size_t i = 0; i < n; ++i)
+      liquid_flux_[i] =
+          s_.superficial_velocity_m_s - AxialKernelVoidage::interpolate(flux, h, p.z[i]);
+  }  // Eq. 11: liquid_flux_ stays empty, the slip takes u_sf itself
   if (first) {
     for (auto* a : {&ux_, &uy_, &uz_})
       a->assign(n, 0.0);
@@ -234,18 +248,21 @@ Vec3 LiquidModel::drag_on_resting_particle(double eps) const {
 
 void LiquidModel::save(ArchiveWriter& out) const {
   cells_.save(out);
-  for (const auto* a : {&seen_, &sx_, &sz_, &decay_, &log_eps_, &ux_, &uy_, &uz_, &frozen_})
+  for (const auto* a :
+       {&seen_, &sx_, &sz_, &decay_, &log_eps_, &ux_, &uy_, &uz_, &frozen_, &liquid_flux_})
     out.put(*a);
 }
 
 void LiquidModel::load(ArchiveReader& in) {
   cells_.load(in);
-  for (auto* a : {&seen_, &sx_, &sz_, &decay_, &log_eps_, &ux_, &uy_, &uz_, &frozen_})
+  for (auto* a :
+       {&seen_, &sx_, &sz_, &decay_, &log_eps_, &ux_, &uy_, &uz_, &frozen_, &liquid_flux_})
     in.get(*a);
 }
 
 void LiquidModel::reorder(const std::vector<std::uint32_t>& new_to_old) {
-  for (auto* a : {&seen_, &sx_, &sz_, &decay_, &log_eps_, &ux_, &uy_, &uz_, &frozen_})
+  for (auto* a :
+       {&seen_, &sx_, &sz_, &decay_, &log_eps_, &ux_, &uy_, &uz_, &frozen_, &liquid_flux_})
     apply_permutation(*a, new_to_old);
 }
 

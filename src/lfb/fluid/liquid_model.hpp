@@ -31,6 +31,11 @@ enum class VoidageChoice { own_cell, axial_kernel, particle_kernel, ring_cells }
 /// When the drag's coefficient follows the slip (physics.md §3): `every_step` (lfb's default) or,
 /// the paper's wording, once per updating interval (the force then scales as |w| w in between).
 enum class DragCoefficientUpdate { every_step, interval };
+/// The liquid's mean axial velocity at a particle: `interstitial` is Eq. 11, u_sf/ε_L;
+/// `volume_flux` keeps the volume flux of both phases through every cross-section at u_sf (1-D
+/// continuity), so the liquid's is u_sf − j_s with j_s the local solid volume flux, and
+/// ū_z = (u_sf − j_s)/ε_L. The two agree where the solids have no net flux.
+enum class MeanLiquidVelocity { interstitial, volume_flux };
 
 struct LiquidSettings {
   bool enabled = false;
@@ -41,6 +46,7 @@ struct LiquidSettings {
   double minimum_fluidization_velocity_m_s = 0.06;  // u_mf of Eq. 15 (Table 1)
   DragClosure drag = DragClosure::di_felice;
   DragCoefficientUpdate drag_coefficient_update = DragCoefficientUpdate::every_step;
+  MeanLiquidVelocity mean_velocity = MeanLiquidVelocity::interstitial;
   BuoyancyDragFormulation formulation = BuoyancyDragFormulation::consistent;
   FluctuationProcess fluctuations = FluctuationProcess::ornstein_uhlenbeck;
   bool buoyancy_on = true;
@@ -143,6 +149,9 @@ class LiquidModel {
   // Per slot: seen solid fraction, fluctuation strengths, OU decay per step, ln ε_L, u', and with
   // the interval reading the frozen drag factor K = |F| / |w|² [kg/m].
   std::vector<double> seen_, sx_, sz_, decay_, log_eps_, ux_, uy_, uz_, frozen_;
+  /// Per slot with `volume_flux`: the liquid's superficial velocity at the particle, u_sf − j_s
+  /// [m/s]; empty with Eq. 11 (the slip then takes u_sf, and the step loop one stream less).
+  std::vector<double> liquid_flux_;
 };
 
 }  // namespace lfb

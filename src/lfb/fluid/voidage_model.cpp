@@ -15,10 +15,11 @@ void OwnCellVoidage::update(const Particles& p, const AxialCells& cells,
 }
 
 std::vector<double> AxialKernelVoidage::smooth(const std::vector<double>& profile, double h,
-                                               double sigma) {
+                                               double sigma, Images images) {
   const std::size_t n = profile.size();
   if (sigma <= 0.0 || n < 2) return profile;
   const double column = h * static_cast<double>(n);
+  const double mirrored = images == Images::odd ? -1.0 : 1.0;
   std::vector<double> out(n, 0.0);
   for (std::size_t k = 0; k < n; ++k) {
     const double zk = (static_cast<double>(k) + 0.5) * h;
@@ -26,10 +27,12 @@ std::vector<double> AxialKernelVoidage::smooth(const std::vector<double>& profil
     for (std::size_t j = 0; j < n; ++j) {
       const double zj = (static_cast<double>(j) + 0.5) * h;
       // The cell and its mirror images in the bottom (z = 0) and the lid (z = H).
-      for (double image : {zj, -zj, 2.0 * column - zj}) {
-        const double u = (zk - image) / sigma;
+      const double image_z[3] = {zj, -zj, 2.0 * column - zj};
+      const double sign[3] = {1.0, mirrored, mirrored};
+      for (int m = 0; m < 3; ++m) {
+        const double u = (zk - image_z[m]) / sigma;
         const double w = std::exp(-0.5 * u * u);
-        sum += w * profile[j];
+        sum += sign[m] * w * profile[j];
         weight += w;
       }
     }

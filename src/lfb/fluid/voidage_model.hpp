@@ -45,9 +45,12 @@ class AxialKernelVoidage final : public VoidageModel {
   explicit AxialKernelVoidage(double sigma_m) : sigma_m_(sigma_m) {}
   void update(const Particles& p, const AxialCells& cells, std::vector<double>& seen) override;
   std::string name() const override { return "axial_kernel"; }
-  /// Smooths a cell profile (exposed for its tests).
+  /// How a profile continues beyond the bottom and the lid: mirrored (a fraction) or mirrored
+  /// with its sign turned (a flux, which no solid carries through either end).
+  enum class Images { even, odd };
+  /// Smooths a cell profile (exposed for its tests and for the solid flux of the liquid model).
   static std::vector<double> smooth(const std::vector<double>& profile, double cell_height_m,
-                                    double sigma_m);
+                                    double sigma_m, Images images = Images::even);
   /// Linear interpolation of a cell-centred profile at height z, constant beyond the end centres.
   static double interpolate(const std::vector<double>& profile, double cell_height_m, double z_m);
 

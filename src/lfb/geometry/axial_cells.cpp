@@ -23,7 +23,8 @@ AxialCells::AxialCells(const Column& column, double cell_height_m)
     : height_m_(column.height_m / static_cast<double>(cell_count(column, cell_height_m))),
       cell_volume_m3_(column.cross_section_m2() * height_m_),
       solid_volume_m3_(cell_count(column, cell_height_m), 0.0),
-      solid_fraction_(solid_volume_m3_.size(), 0.0) {}
+      solid_fraction_(solid_volume_m3_.size(), 0.0),
+      solid_flux_m_s_(solid_volume_m3_.size(), 0.0) {}
 
 std::size_t AxialCells::cell_of(double z_m) const {
   const double f = z_m / height_m_;
@@ -33,6 +34,7 @@ std::size_t AxialCells::cell_of(double z_m) const {
 
 void AxialCells::update(const Particles& p) {
   std::fill(solid_volume_m3_.begin(), solid_volume_m3_.end(), 0.0);
+  std::fill(solid_flux_m_s_.begin(), solid_flux_m_s_.end(), 0.0);
   const std::size_t n = count();
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double zc = p.z[i], r = p.radius[i];
@@ -45,11 +47,14 @@ void AxialCells::update(const Particles& p) {
                              ? full
                              : sphere_volume_below(zc, r, static_cast<double>(k + 1) * height_m_);
       solid_volume_m3_[k] += top - below;
+      solid_flux_m_s_[k] += (top - below) * p.vz[i];
       below = top;
     }
   }
-  for (std::size_t k = 0; k < n; ++k)
+  for (std::size_t k = 0; k < n; ++k) {
     solid_fraction_[k] = solid_volume_m3_[k] / cell_volume_m3_;
+    solid_flux_m_s_[k] /= cell_volume_m3_;
+  }
 }
 
 }  // namespace lfb

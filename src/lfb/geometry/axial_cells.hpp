@@ -32,6 +32,9 @@ class AxialCells {
   double solid_volume_m3(std::size_t k) const { return solid_volume_m3_[k]; }
   double solid_fraction(std::size_t k) const { return solid_volume_m3_[k] / cell_volume_m3_; }
   const std::vector<double>& solid_fractions() const { return solid_fraction_; }
+  /// Axial solid volume flux of each cell at the last update, Σ (volume in the cell × v_z) / cell
+  /// volume [m/s] (not checkpointed: recounted with the volumes).
+  const std::vector<double>& solid_volume_fluxes() const { return solid_flux_m_s_; }
   void save(ArchiveWriter& out) const {
     out.put(solid_volume_m3_);
     out.put(solid_fraction_);
@@ -46,6 +49,7 @@ class AxialCells {
   double cell_volume_m3_ = 0.0;
   std::vector<double> solid_volume_m3_;
   std::vector<double> solid_fraction_;
+  std::vector<double> solid_flux_m_s_;
 };
 
 }  // namespace lfb

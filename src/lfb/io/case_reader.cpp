@@ -205,6 +205,9 @@ const std::vector<std::pair<std::string, RadialDistribution>> kRadialDistributio
     {"bagnold", RadialDistribution::bagnold},
     {"carnahan_starling", RadialDistribution::carnahan_starling},
     {"lun_savage", RadialDistribution::lun_savage}};
+const std::vector<std::pair<std::string, MeanLiquidVelocity>> kMeanVelocities = {
+    {"interstitial", MeanLiquidVelocity::interstitial},
+    {"volume_flux", MeanLiquidVelocity::volume_flux}};
 const std::vector<std::pair<std::string, VoidageChoice>> kVoidages = {
     {"own_cell", VoidageChoice::own_cell},
     {"axial_kernel", VoidageChoice::axial_kernel},
@@ -349,6 +352,7 @@ Case parse_case(std::string_view text, const std::string& source,
     l.drag_coefficient_update =
         pick(s, "drag_coefficient_update", l.drag_coefficient_update, kDragUpdates);
     l.formulation = pick(s, "formulation", l.formulation, kFormulations);
+    l.mean_velocity = pick(s, "mean_velocity", l.mean_velocity, kMeanVelocities);
     l.fluctuations = pick(s, "fluctuations", l.fluctuations, kFluctuations);
     l.buoyancy_on = s.boolean("buoyancy", l.buoyancy_on);
     l.drag_on = s.boolean("drag", l.drag_on);
@@ -600,6 +604,7 @@ std::string to_toml(const Case& c) {
     << "\ndrag_closure = " << str(name_of(l.drag, kDragClosures))
     << "\ndrag_coefficient_update = " << str(name_of(l.drag_coefficient_update, kDragUpdates))
     << "\nformulation = " << str(name_of(l.formulation, kFormulations))
+    << "\nmean_velocity = " << str(name_of(l.mean_velocity, kMeanVelocities))
     << "\nfluctuations = " << str(name_of(l.fluctuations, kFluctuations))
     << "\nbuoyancy = " << (l.buoyancy_on ? "true" : "false")
     << "\ndrag = " << (l.drag_on ? "true" : "false")
