@@ -18,7 +18,6 @@ namespace {
 // Random streams of the fluctuation: the Ornstein-Uhlenbeck increments are keyed by step, the
 // paper's redraws by interval; the top bit keeps the two apart.
 constexpr std::uint64_t kRedrawStream = std::uint64_t{1} << 63;
-
 }  // namespace
 
 LiquidModel::LiquidModel(const LiquidSettings& s, const Column& column, double d, double rho_p,
