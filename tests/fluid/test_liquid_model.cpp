@@ -207,7 +207,7 @@ TEST(LiquidModel, RisingSolidsSlowTheLiquidByTheVolumeTheyCarry) {
     for (std::size_t i = 0; i < p.size(); ++i)
       p.vz[i] = speed;
     const auto [f_flux, seen] = drag_z(flux);
-    const auto [f_eq11, seen11] = drag_z(eq11);
+    const auto f_eq11 = drag_z(eq11).first;
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double eps = 1.0 - seen[i];
       ASSERT_GT(seen[i], 0.0) << "inside the block";

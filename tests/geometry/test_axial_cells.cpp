@@ -99,7 +99,7 @@ TEST(AxialCells, SolidFluxIsTheVolumeOfEachCellTimesItsSpheresVelocity) {
 // A flux smoothed with odd images keeps its value in the column's middle and falls to zero at the
 // bottom and the lid, through which no solid passes, as the odd continuation of a uniform flux
 // convolved with the Gaussian does: j erf(z / (σ √2)). On cells of σ/8 the sum is the integral to
-// the midpoint rule's error at the step, about (h/σ)²/24 = 7e-4 of j.
+// the midpoint rule's error at the step: at most 3.1e-4 j on these cells (the same sum in Python).
 TEST(AxialKernelVoidage, SmoothsAFluxToZeroAtTheEnds) {
   const double h = 0.001, sigma = 0.008;
   const std::vector<double> flat(480, 0.3);
