@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # Runs every sweep of cases/paper/ (the paper's sweep, the voidage models, paper_literal, the
-# layering case, the sensitivity sweeps, the voidage waves, the bed heights and the liquid's
-# continuity) into OUT/, draws the paper's figures of each with `lfb plot`, and writes the tables
+# layering case, the sensitivity sweeps, the voidage waves, the bed heights and the paper's sweep
+# with Eq. 11) into OUT/, draws the paper's figures of each with `lfb plot`, and writes the tables
 # of docs/validation.md (OUT/validation_tables.md, made by scripts/validation_tables.py).
 # A sweep that has finished (its sweep.csv exists) is not run again; an interrupted one resumes.
 #   scripts/validate_paper.sh [OUT=runs/validation] [JOBS=2]
-# On this 2-core machine it took 1 h 44 min with -j 2 (21 min of it the paper's sweep; each
-# sweep's time goes to OUT/wall_times.txt) before the voidage-wave, bed-height and continuity
-# sweeps, which add about 25, 8 and 30 + 4 + 25 min.
+# Each sweep's time goes to OUT/wall_times.txt. On this 2-core machine with -j 2: on 2026-12-13
+# the paper's sweep, the voidage models, paper_literal, the layering case and the sensitivity
+# sweeps took 1 h 44 min together (the paper's sweep 21 min, with Eq. 11 then); on 2026-12-17 the
+# voidage waves 25 min, the bed heights 8 + 4, the paper's sweep with the continuity 30 and its
+# screens with the other voidage models 25 (other work sharing the machine); on 2026-12-18 the
+# paper's sweep 15 min, paper_literal 7 and the sensitivity sweeps 17.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-runs/validation}
@@ -41,7 +44,7 @@ for form in consistent paper_literal; do
 done
 run_sweep cases/paper/bed_height.toml bed_height/u0.24
 run_sweep cases/paper/bed_height.toml bed_height/u0.32 --set liquid.superficial_velocity_m_s=0.32
-run_sweep cases/paper/volume_flux.toml volume_flux
+run_sweep cases/paper/interstitial.toml interstitial
 run_sweep cases/paper/bed_height.toml bed_height/u0.32_volume_flux \
   --set liquid.superficial_velocity_m_s=0.32 --set liquid.mean_velocity=volume_flux
 for v in axial_kernel own_cell ring_cells; do

@@ -3,10 +3,11 @@
 
     python3 scripts/validation_tables.py OUT > tables.md
 
-OUT holds paper/ (the paper's sweep, the default model), paper_literal/, layering/, voidage/NAME/,
-sensitivity/NAME/, waves/FORMULATION_FLUCTUATIONS/, bed_height/uU/, volume_flux/ and volume_flux_models/NAME/, each a finished
+OUT holds paper/ (the paper's sweep, the default model), interstitial/ (the same with Eq. 11's
+mean liquid velocity), paper_literal/, layering/, voidage/NAME/, sensitivity/NAME/,
+waves/FORMULATION_FLUCTUATIONS/, bed_height/uU/ and volume_flux_models/NAME/, each a finished
 `lfb sweep` directory (sweep.csv, runs.csv, point_NN/seed_S/); a sweep not there is left out or
-marked "not run". It also draws OUT/figures/voidage_models.png with gnuplot. Only the Python
+marked "not run" (of interstitial/ only sweep.csv is read, so docs/validation/interstitial serves). It also draws OUT/figures/voidage_models.png with gnuplot. Only the Python
 standard library; the homogeneous force balance comes from `lfb check` (LFB, else
 build/release/lfb).
 """
@@ -223,8 +224,9 @@ def side_by_side(base, other, name_base, name_other):
 
 
 def voidage_models(out, default_label):
-    """(sweep folder under OUT, label) of the default sweep and of each sweep in OUT/voidage/."""
-    models = [("paper", default_label)]
+    """(sweep folder under OUT, label) of the default sweep, of the same with Eq. 11 (the mean
+    liquid velocity of every sweep in OUT/voidage/) and of each sweep in OUT/voidage/."""
+    models = [("paper", default_label), ("interstitial", "particle kernel σ = 1 d, Eq. 11")]
     vdir = os.path.join(out, "voidage")
     for name in sorted(os.listdir(vdir)) if os.path.isdir(vdir) else []:
         models.append((os.path.join("voidage", name), name.replace("_", " ")))
@@ -232,7 +234,7 @@ def voidage_models(out, default_label):
 
 
 def voidage_table(out, base):
-    models = voidage_models(out, "particle kernel σ = 1 d (default)")
+    models = voidage_models(out, "particle kernel σ = 1 d, volume flux (default)")
     us = [r[U] for r in base]
     body = []
     for path, name in models:
@@ -254,7 +256,7 @@ def voidage_table(out, base):
 
 def voidage_figure(out, figure_dir):
     """voidage_models.png: eps_s / eps_s(Richardson-Zaki) against u_sf, a line per model (gnuplot)."""
-    models = voidage_models(out, "particle kernel, σ = 1 d (default)")
+    models = voidage_models(out, "particle kernel σ = 1 d, volume flux (default)")
     os.makedirs(figure_dir, exist_ok=True)
     dat, plots = [], []
     for path, name in models:
@@ -435,15 +437,16 @@ def waves_tables(out, fits):
                    "ε_s, upper bed (0.5-0.9 h_e)", "rms, bottom cell", "rms, upper bed"], where_rows))
 
 
-def continuity_tables(out, base):
-    """OUT/volume_flux (cases/paper/volume_flux.toml, the liquid's 1-D continuity) against the
-    default sweep, and its waves against OUT/waves/consistent_on at the points both ran."""
-    directory = os.path.join(out, "volume_flux")
-    vf = read_sweep(directory)
-    if vf is None:
+def continuity_tables(out, base, eq11):
+    """The default sweep OUT/paper (the liquid's 1-D continuity) against the same with Eq. 11
+    (OUT/interstitial, cases/paper/interstitial.toml), and its waves against
+    OUT/waves/consistent_on (Eq. 11) at the points both ran."""
+    directory = os.path.join(out, "paper")
+    vf = base
+    if eq11 is None:
         return "not run\n"
     warnings = run_warnings(directory)
-    by_u = {r[U]: r for r in base}
+    by_u = {r[U]: r for r in eq11}
     body = []
     for r in vf:
         u = r[U]
@@ -457,11 +460,11 @@ def continuity_tables(out, base):
                      "%s / %s" % (fmt(b["granular_pressure_pa.direct"]), fmt(r["granular_pressure_pa.direct"])) if b else "-",
                      "%d/%d" % (r["valid_runs"], r["seeds"]), "; ".join(warnings.get(u, [])) or "none"])
     devs = [abs(rel(r["bed.solid_fraction"], rz_solid_fraction(r[U]))) for r in vf]
-    text = table(["u_sf [m/s]", "ε_s default (vs R-Z)", "ε_s volume_flux (vs R-Z)", "seen", "force balance",
-                  "R-Z", "θ [m²/s²] default / volume_flux", "P direct [Pa] default / volume_flux",
+    text = table(["u_sf [m/s]", "ε_s Eq. 11 (vs R-Z)", "ε_s volume_flux (vs R-Z)", "seen", "force balance",
+                  "R-Z", "θ [m²/s²] Eq. 11 / volume_flux", "P direct [Pa] Eq. 11 / volume_flux",
                   "valid runs", "flags"], body)
-    text += "\n- largest deviation from Richardson–Zaki: %.1f%% (default %.1f%%)\n" % (
-        max(devs), max(abs(rel(r["bed.solid_fraction"], rz_solid_fraction(r[U]))) for r in base))
+    text += "\n- largest deviation from Richardson–Zaki: %.1f%% (Eq. 11 %.1f%%)\n" % (
+        max(devs), max(abs(rel(r["bed.solid_fraction"], rz_solid_fraction(r[U]))) for r in eq11))
     text += fit_lines(vf) + "\n"
     waves_dir = os.path.join(out, "waves", "consistent_on")
     if not os.path.exists(os.path.join(waves_dir, "runs.csv")):
@@ -562,12 +565,15 @@ def main():
     print("### Eq. 19 against the exact wall force\n")
     print(estimate_table(base))
     print("### Voidage models: bed eps_s against Richardson–Zaki (v_t) [%] at each u_sf [m/s]\n")
+    print("(Eq. 11 unless the row says otherwise)\n")  # cases/paper/voidage/ pins it
     print(voidage_table(out, base))
     voidage_figure(out, os.path.join(out, "figures"))
     own = read_sweep(os.path.join(out, "voidage", "own_cell"))
+    eq11 = read_sweep(os.path.join(out, "interstitial"))
     if own is not None:
-        print("### Own cell against the default\n")
-        print(side_by_side(base, own, "default", "own cell"))
+        # Both with Eq. 11 (cases/paper/voidage/ pins it), so that only the voidage differs.
+        print("### Own cell against the particle kernel (both Eq. 11)\n")
+        print(side_by_side(eq11 or base, own, "particle kernel" if eq11 else "default", "own cell"))
         print(expansion_table(own, run_warnings(os.path.join(out, "voidage", "own_cell"))))
     lit = read_sweep(os.path.join(out, "paper_literal"))
     if lit is not None:
@@ -579,14 +585,14 @@ def main():
         print(side_by_side(base, lit, "consistent", "paper_literal"))
     print("### Sensitivity\n")
     print(sensitivity_table(out, base))
-    fits = {"consistent": fit_rz(base, 0.12)[:2]}
+    fits = {"consistent": fit_rz(eq11 or base, 0.12)[:2]}  # the waves' sweeps are Eq. 11's
     fits["paper_literal"] = fit_rz(lit, 0.12)[:2] if lit is not None else (float("nan"),) * 2
     print("### Voidage waves (cases/paper/voidage_waves.toml)\n")
     print(waves_tables(out, fits))
     print("### Bed height (cases/paper/bed_height.toml)\n")
     print(bed_height_table(out))
-    print("### The liquid's continuity (cases/paper/volume_flux.toml)\n")
-    print(continuity_tables(out, base))
+    print("### The liquid's continuity (cases/paper/sweep.toml against cases/paper/interstitial.toml)\n")
+    print(continuity_tables(out, base, eq11))
     print(continuity_models_table(out))
 
 

@@ -9,11 +9,12 @@ set xlabel "liquid superficial velocity u_{sf} [m/s]"
 set ylabel "ε_s / ε_s(Richardson-Zaki) [-]"
 set xrange [0.07:0.33]
 set object 1 rect from graph 0, first 0.95 to graph 1, first 1.05 fc rgb "#e8f4e8" fs solid 1.0 noborder behind
-plot "voidage_models.dat" index 0 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "particle kernel, σ = 1 d (default)", \
-     "voidage_models.dat" index 1 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "axial kernel 0.5d", \
-     "voidage_models.dat" index 2 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "axial kernel 1d", \
-     "voidage_models.dat" index 3 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "axial kernel 2d", \
-     "voidage_models.dat" index 4 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "own cell", \
-     "voidage_models.dat" index 5 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "particle kernel 2d", \
-     "voidage_models.dat" index 6 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "ring cells", 1 with lines lc rgb "black" dt 2 notitle
+plot "voidage_models.dat" index 0 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "particle kernel σ = 1 d, volume flux (default)", \
+     "voidage_models.dat" index 1 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "particle kernel σ = 1 d, Eq. 11", \
+     "voidage_models.dat" index 2 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "axial kernel 0.5d", \
+     "voidage_models.dat" index 3 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "axial kernel 1d", \
+     "voidage_models.dat" index 4 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "axial kernel 2d", \
+     "voidage_models.dat" index 5 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "own cell", \
+     "voidage_models.dat" index 6 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "particle kernel 2d", \
+     "voidage_models.dat" index 7 using 1:2:3 with yerrorlines pt 7 lw 1.5 title "ring cells", 1 with lines lc rgb "black" dt 2 notitle
 set output

@@ -187,6 +187,7 @@ TEST(LiquidModel, RisingSolidsSlowTheLiquidByTheVolumeTheyCarry) {
     s->voidage = VoidageChoice::axial_kernel;
   }
   flux.mean_velocity = MeanLiquidVelocity::volume_flux;
+  eq11.mean_velocity = MeanLiquidVelocity::interstitial;
   // A block of the column's middle, far (> 10 σ_ε) from the bottom and the lid.
   Particles p = insert_random(Column{0.04, 0.1}, {150, 0.008, 2500, 4});
   for (std::size_t i = 0; i < p.size(); ++i)

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 #include "lfb/fluid/force_balance.hpp"
@@ -29,13 +30,14 @@ struct BedProfile {
 // Runs the paper's case and averages the cell profile over [settle_s, end_s]. Interior: physics.md
 // §5's, as the report computes it (bed_height_from_profile): the cells wholly 2 d above the bottom
 // and wholly 2 d below the first cell under 80% of the peak.
-BedProfile run_bed(double u_sf, BuoyancyDragFormulation formulation, double settle_s,
-                   double end_s) {
+BedProfile run_bed(double u_sf, BuoyancyDragFormulation formulation, double settle_s, double end_s,
+                   MeanLiquidVelocity mean_velocity = MeanLiquidVelocity::volume_flux) {
   Case c;
   c.time.time_step_s = 1e-4;
   c.liquid.enabled = true;
   c.liquid.superficial_velocity_m_s = u_sf;
   c.liquid.formulation = formulation;
+  c.liquid.mean_velocity = mean_velocity;
   c.liquid.fluctuations = FluctuationProcess::off;
   Simulation sim(c, insert_random(c.column, {201, 0.008, 2500.0, 3}));
   sim.advance_to(settle_s);
@@ -78,19 +80,26 @@ TEST(BedExpansion, BelowMinimumFluidizationTheBedStaysPacked) {
   std::printf("u_sf = 0.04: interior solid fraction %.3f, bed top %.3f m\n", b.interior, b.top_m);
 }
 
-class BedExpansionAbove
-    : public ::testing::TestWithParam<std::pair<double, BuoyancyDragFormulation>> {};
+struct ExpandedBed {
+  double u_sf;
+  BuoyancyDragFormulation formulation;
+  MeanLiquidVelocity mean_velocity;
+};
 
+class BedExpansionAbove : public ::testing::TestWithParam<ExpandedBed> {};
+
+// A steady bed has no net solid flux, so the balance is the same for both mean liquid velocities.
 TEST_P(BedExpansionAbove, InteriorMatchesTheHomogeneousForceBalance) {
-  const auto [u_sf, formulation] = GetParam();
+  const auto [u_sf, formulation, mean_velocity] = GetParam();
   const double expected = balance(u_sf, formulation);
-  const BedProfile b = run_bed(u_sf, formulation, 4.0, 10.0);
+  const BedProfile b = run_bed(u_sf, formulation, 4.0, 10.0, mean_velocity);
   const char* name =
       formulation == BuoyancyDragFormulation::consistent ? "consistent" : "paper_literal";
   std::printf(
-      "u_sf = %.2f %s: interior solid fraction %.3f, seen by the drag %.3f, force balance %.3f, "
-      "bed top %.3f m\n",
-      u_sf, name, b.interior, b.seen, expected, b.top_m);
+      "u_sf = %.2f %s, %s: interior solid fraction %.3f, seen by the drag %.3f, force balance "
+      "%.3f, bed top %.3f m\n",
+      u_sf, name, mean_velocity == MeanLiquidVelocity::volume_flux ? "volume_flux" : "Eq. 11",
+      b.interior, b.seen, expected, b.top_m);
 
   if (expected > 0.64) {
     // The balance asks for more than random close packing: the bed cannot expand, it stays packed.
@@ -108,12 +117,27 @@ TEST_P(BedExpansionAbove, InteriorMatchesTheHomogeneousForceBalance) {
 // surface). The axial kernel met 0.08 (0.561) but missed 0.16 by 0.06 (0.335, a frozen plug on
 // top), by this test's earlier, looser interior (cells centred 2 d clear). docs/validation.md
 // ("Voidage waves") has these velocities over 3 seeds x 30 s at the paper's time step, both
-// formulations, fluctuations on and off, with the waves' amplitude.
-INSTANTIATE_TEST_SUITE_P(PaperCase, BedExpansionAbove,
-                         ::testing::Values(std::pair{0.08, BuoyancyDragFormulation::paper_literal},
-                                           std::pair{0.16, BuoyancyDragFormulation::consistent},
-                                           std::pair{0.16,
-                                                     BuoyancyDragFormulation::paper_literal}));
+// formulations, fluctuations on and off, with the waves' amplitude (Eq. 11). Issue 3 asks this of
+// the paper's Eq. 11, so every case runs with it; the default mean velocity, the liquid's
+// continuity, meets it too except paper_literal at 0.16 (interior 0.512 against 0.475 here: the
+// nearly packed bed moves in bursts, and rising solids see less drag than falling ones).
+using Mean = MeanLiquidVelocity;
+using Form = BuoyancyDragFormulation;
+INSTANTIATE_TEST_SUITE_P(
+    PaperCase, BedExpansionAbove,
+    ::testing::Values(ExpandedBed{0.08, Form::paper_literal, Mean::interstitial},
+                      ExpandedBed{0.16, Form::consistent, Mean::interstitial},
+                      ExpandedBed{0.16, Form::paper_literal, Mean::interstitial},
+                      ExpandedBed{0.08, Form::paper_literal, Mean::volume_flux},
+                      ExpandedBed{0.16, Form::consistent, Mean::volume_flux}),
+    [](const ::testing::TestParamInfo<ExpandedBed>& param_info) {
+      const ExpandedBed& p = param_info.param;
+      std::string name = "u_sf_";  // in cm/s
+      name.append(std::to_string(static_cast<int>(p.u_sf * 100 + 0.5)));
+      name.append(p.formulation == Form::consistent ? "_consistent" : "_paper_literal");
+      name.append(p.mean_velocity == Mean::volume_flux ? "_volume_flux" : "_eq11");
+      return name;
+    });
 
 // The validity flag of physics.md §5/§9 sees the artefact: with a wide axial kernel (σ_ε = 2 d;
 // physics.md §9: σ_ε ≥ 1.5 d freezes dense beds into packed blocks) and no fluctuations, the bed

@@ -1,9 +1,11 @@
 #pragma once
 // The liquid of the paper (Secs. 2-3.1; physics.md §2-3): Archimedes buoyancy (Eq. 8), drag from
-// the slip against a liquid velocity u = ū + u' (Eq. 10) whose mean is the interstitial velocity
-// u_sf/ε_L of the voidage the particle sees (Eq. 11) and whose fluctuation u' is Gaussian with
-// the strength of Eqs. 13-16. Every updating interval the voidage and the fluctuation strength are
-// refreshed; every step the drag is recomputed from the current slip.
+// the slip against a liquid velocity u = ū + u' (Eq. 10) whose mean is (u_sf − j_s)/ε_L, the 1-D
+// continuity of both phases with j_s the local solid volume flux (lfb's default), or the
+// interstitial velocity u_sf/ε_L of Eq. 11, ε_L the voidage the particle sees, and whose
+// fluctuation u' is Gaussian with the strength of Eqs. 13-16. Every updating interval the voidage
+// and the fluctuation strength are refreshed; every step the drag is recomputed from the current
+// slip.
 
 #include <cstdint>
 #include <memory>
@@ -46,7 +48,7 @@ struct LiquidSettings {
   double minimum_fluidization_velocity_m_s = 0.06;  // u_mf of Eq. 15 (Table 1)
   DragClosure drag = DragClosure::di_felice;
   DragCoefficientUpdate drag_coefficient_update = DragCoefficientUpdate::every_step;
-  MeanLiquidVelocity mean_velocity = MeanLiquidVelocity::interstitial;
+  MeanLiquidVelocity mean_velocity = MeanLiquidVelocity::volume_flux;  // docs/validation.md
   BuoyancyDragFormulation formulation = BuoyancyDragFormulation::consistent;
   FluctuationProcess fluctuations = FluctuationProcess::ornstein_uhlenbeck;
   bool buoyancy_on = true;
