@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every sweep of cases/paper/ (the paper's sweep, the voidage models, paper_literal, the
-# layering case, the sensitivity sweeps, the voidage waves, the bed heights and the paper's sweep
-# with Eq. 11) into OUT/, draws the paper's figures of each with `lfb plot`, and writes the tables
+# layering case, the sensitivity sweeps, the voidage waves (with Eq. 11 and with the default), the
+# bed heights and the paper's sweep with Eq. 11) into OUT/, draws the paper's figures of each with `lfb plot`, and writes the tables
 # of docs/validation.md (OUT/validation_tables.md, made by scripts/validation_tables.py).
 # A sweep that has finished (its sweep.csv exists) is not run again; an interrupted one resumes.
 #   scripts/validate_paper.sh [OUT=runs/validation] [JOBS=2]
@@ -41,6 +41,12 @@ for form in consistent paper_literal; do
   run_sweep cases/paper/voidage_waves.toml "waves/${form}_on" --set liquid.formulation=$form
   run_sweep cases/paper/voidage_waves.toml "waves/${form}_off" --set liquid.formulation=$form \
     --set liquid.fluctuations=off
+done
+for form in consistent paper_literal; do  # the same with the default, the liquid's continuity
+  run_sweep cases/paper/voidage_waves.toml "waves_volume_flux/${form}_on" --set liquid.formulation=$form \
+    --set liquid.mean_velocity=volume_flux
+  run_sweep cases/paper/voidage_waves.toml "waves_volume_flux/${form}_off" --set liquid.formulation=$form \
+    --set liquid.mean_velocity=volume_flux --set liquid.fluctuations=off
 done
 run_sweep cases/paper/bed_height.toml bed_height/u0.24
 run_sweep cases/paper/bed_height.toml bed_height/u0.32 --set liquid.superficial_velocity_m_s=0.32

@@ -394,12 +394,13 @@ def wave_runs(directory, key):
     return out
 
 
-def waves_tables(out, fits):
-    """The voidage-wave tables: OUT/waves/FORMULATION_FLUCTUATIONS (cases/paper/voidage_waves.toml)."""
+def waves_tables(out, fits, folder="waves"):
+    """The voidage-wave tables: OUT/FOLDER/FORMULATION_FLUCTUATIONS (cases/paper/voidage_waves.toml;
+    FOLDER waves: Eq. 11, which the file pins; waves_volume_flux: the liquid's continuity)."""
     main_rows, where_rows = [], []
     for form in ("consistent", "paper_literal"):
         for mode in ("off", "on"):
-            directory = os.path.join(out, "waves", "%s_%s" % (form, mode))
+            directory = os.path.join(out, folder, "%s_%s" % (form, mode))
             if not os.path.exists(os.path.join(directory, "runs.csv")):
                 continue
             for u, runs in sorted(wave_runs(directory, U).items()):
@@ -585,10 +586,18 @@ def main():
         print(side_by_side(base, lit, "consistent", "paper_literal"))
     print("### Sensitivity\n")
     print(sensitivity_table(out, base))
-    fits = {"consistent": fit_rz(eq11 or base, 0.12)[:2]}  # the waves' sweeps are Eq. 11's
-    fits["paper_literal"] = fit_rz(lit, 0.12)[:2] if lit is not None else (float("nan"),) * 2
+    # The kinematic speeds take the fit of the sweep with the waves' own liquid model; paper_literal
+    # with Eq. 11 has no sweep of its own since paper_literal.toml took the continuity (its fit,
+    # on docs/validation.md, was made before), so that column reads "—" for it.
+    nan2 = (float("nan"),) * 2
+    fits = {"consistent": fit_rz(eq11 or base, 0.12)[:2], "paper_literal": nan2}
     print("### Voidage waves (cases/paper/voidage_waves.toml)\n")
     print(waves_tables(out, fits))
+    fits = {"consistent": fit_rz(base, 0.12)[:2],
+            "paper_literal": fit_rz(lit, 0.12)[:2] if lit is not None else nan2}
+    print("### Voidage waves with the liquid's continuity (cases/paper/voidage_waves.toml, "
+          "--set liquid.mean_velocity=volume_flux)\n")
+    print(waves_tables(out, fits, "waves_volume_flux"))
     print("### Bed height (cases/paper/bed_height.toml)\n")
     print(bed_height_table(out))
     print("### The liquid's continuity (cases/paper/sweep.toml against cases/paper/interstitial.toml)\n")

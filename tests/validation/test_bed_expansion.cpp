@@ -118,9 +118,10 @@ TEST_P(BedExpansionAbove, InteriorMatchesTheHomogeneousForceBalance) {
 // top), by this test's earlier, looser interior (cells centred 2 d clear). docs/validation.md
 // ("Voidage waves") has these velocities over 3 seeds x 30 s at the paper's time step, both
 // formulations, fluctuations on and off, with the waves' amplitude (Eq. 11). Issue 3 asks this of
-// the paper's Eq. 11, so every case runs with it; the default mean velocity, the liquid's
-// continuity, meets it too except paper_literal at 0.16 (interior 0.512 against 0.475 here: the
-// nearly packed bed moves in bursts, and rising solids see less drag than falling ones).
+// the paper's Eq. 11, so the first three cases run with it; the default mean velocity, the
+// liquid's continuity, meets it too (the last two) except paper_literal at 0.16: interior 0.512
+// against 0.475 here (rising solids see less drag with it and falling ones more, which may hold a
+// nearly packed bed denser; not traced), so that case is not tested with it.
 using Mean = MeanLiquidVelocity;
 using Form = BuoyancyDragFormulation;
 INSTANTIATE_TEST_SUITE_P(
