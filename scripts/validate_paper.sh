@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs every sweep of cases/paper/ (the paper's sweep, the voidage models, paper_literal, the
 # layering case, the sensitivity sweeps, the voidage waves (with Eq. 11 and with the default), the
-# bed heights and the paper's sweep with Eq. 11) into OUT/, draws the paper's figures of each with `lfb plot`, and writes the tables
-# of docs/validation.md (OUT/validation_tables.md, made by scripts/validation_tables.py).
+# bed heights and the paper's sweep with Eq. 11) into OUT/, draws the paper's figures of each with
+# `lfb plot`, and writes the tables of docs/validation.md (OUT/validation_tables.md, made by scripts/validation_tables.py).
 # A sweep that has finished (its sweep.csv exists) is not run again; an interrupted one resumes.
 #   scripts/validate_paper.sh [OUT=runs/validation] [JOBS=2]
 # Each sweep's time goes to OUT/wall_times.txt. On this 2-core machine with -j 2: on 2026-12-13

@@ -5,9 +5,11 @@
 
 OUT holds paper/ (the paper's sweep, the default model), interstitial/ (the same with Eq. 11's
 mean liquid velocity), paper_literal/, layering/, voidage/NAME/, sensitivity/NAME/,
-waves/FORMULATION_FLUCTUATIONS/, bed_height/uU/ and volume_flux_models/NAME/, each a finished
+waves/FORMULATION_FLUCTUATIONS/ (Eq. 11), waves_volume_flux/FORMULATION_FLUCTUATIONS/,
+bed_height/uU/ and volume_flux_models/NAME/, each a finished
 `lfb sweep` directory (sweep.csv, runs.csv, point_NN/seed_S/); a sweep not there is left out or
-marked "not run" (of interstitial/ only sweep.csv is read, so docs/validation/interstitial serves). It also draws OUT/figures/voidage_models.png with gnuplot. Only the Python
+marked "not run" (of interstitial/ only sweep.csv is read, so docs/validation/interstitial serves).
+It also draws OUT/figures/voidage_models.png with gnuplot. Only the Python
 standard library; the homogeneous force balance comes from `lfb check` (LFB, else
 build/release/lfb).
 """

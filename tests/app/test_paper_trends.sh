@@ -25,8 +25,8 @@ rm -rf "$work" && mkdir -p "$work"
 # MSER's prescription is then a longer run. A stationary series as correlated as the bed height at
 # u_sf >= 0.24 m/s (tau_int about 1.3 s of a 12 s run) is flagged so in about 2% of runs (AR(1)
 # with tau_int = 132 samples, 1200 samples, 4000 replicas: 2.0%), so one of the 6 runs here at
-# those velocities is flagged in about one engine change in nine that moves the bits (1 - 0.98^6). Such a run, and only such a run
-# (its one warning that one), is run again from the same start (the same bits up to 12 s) for 24 s,
+# those velocities is flagged in about one engine change in nine that moves the bits
+# (1 - 0.98^6). Such a run, and only such a run (its one warning that one), is run again from the same start (the same bits up to 12 s) for 24 s,
 # and it then counts as valid only if the longer run raises no flag at all. The trend checks below use the
 # sweep's own 12 s statistics either way.
 steady_only='"no steady state detected'
