@@ -95,6 +95,10 @@ int check_command(const CheckOptions& opt) {
     std::printf("  u_mf Wen-Yu            %.4g m/s (Eq. 15 uses %.4g m/s)\n",
                 wen_yu_minimum_fluidization_velocity(sphere), l.minimum_fluidization_velocity_m_s);
     std::printf("  relaxation time tau_p  %.4g s (Eq. 14)\n", k.relaxation_time_s);
+    std::printf("  mean liquid velocity   %s\n",
+                l.mean_velocity == MeanLiquidVelocity::volume_flux
+                    ? "(u_sf - j_s)/eps_L, the liquid's continuity (docs/theory.md 4.3)"
+                    : "u_sf/eps_L, the paper's Eq. 11");
     const BedOutlook outlook = bed_outlook(c, count);
     const double eps_s = outlook.solid_fraction;
     std::printf("  homogeneous bed        solid fraction %.4g, height %.4g m\n", eps_s,

@@ -80,3 +80,15 @@ execute_process(COMMAND ${LFB} check ${SRC}/cases/examples/02_two_spheres_collid
 if(NOT rc EQUAL 0 OR NOT out MATCHES "solid fraction, column 0.000888")
   message(FATAL_ERROR "lfb check of a particle-file case (${rc}):\n${out}")
 endif()
+
+# `lfb check` says which mean liquid velocity the case uses: the continuity by default, Eq. 11
+# when asked.
+execute_process(COMMAND ${LFB} check RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "mean liquid velocity   \\(u_sf - j_s\\)/eps_L, the liquid's continuity")
+  message(FATAL_ERROR "lfb check of the default case should name the continuity (${rc}):\n${out}")
+endif()
+execute_process(COMMAND ${LFB} check --set liquid.mean_velocity=interstitial
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "mean liquid velocity   u_sf/eps_L, the paper's Eq. 11")
+  message(FATAL_ERROR "lfb check with Eq. 11 should say so (${rc}):\n${out}")
+endif()
