@@ -445,13 +445,12 @@ def continuity_tables(out, base, eq11):
     (OUT/interstitial, cases/paper/interstitial.toml), and its waves against
     OUT/waves/consistent_on (Eq. 11) at the points both ran."""
     directory = os.path.join(out, "paper")
-    vf = base
     if eq11 is None:
         return "not run\n"
     warnings = run_warnings(directory)
     by_u = {r[U]: r for r in eq11}
     body = []
-    for r in vf:
+    for r in base:
         u = r[U]
         b = by_u.get(u)
         rz = rz_solid_fraction(u)
@@ -462,13 +461,13 @@ def continuity_tables(out, base, eq11):
                      "%s / %s" % (fmt(b["granular_temperature_m2_s2"]), fmt(r["granular_temperature_m2_s2"])) if b else "-",
                      "%s / %s" % (fmt(b["granular_pressure_pa.direct"]), fmt(r["granular_pressure_pa.direct"])) if b else "-",
                      "%d/%d" % (r["valid_runs"], r["seeds"]), "; ".join(warnings.get(u, [])) or "none"])
-    devs = [abs(rel(r["bed.solid_fraction"], rz_solid_fraction(r[U]))) for r in vf]
+    devs = [abs(rel(r["bed.solid_fraction"], rz_solid_fraction(r[U]))) for r in base]
     text = table(["u_sf [m/s]", "ε_s Eq. 11 (vs R-Z)", "ε_s volume_flux (vs R-Z)", "seen", "force balance",
                   "R-Z", "θ [m²/s²] Eq. 11 / volume_flux", "P direct [Pa] Eq. 11 / volume_flux",
                   "valid runs", "flags"], body)
     text += "\n- largest deviation from Richardson–Zaki: %.1f%% (Eq. 11 %.1f%%)\n" % (
         max(devs), max(abs(rel(r["bed.solid_fraction"], rz_solid_fraction(r[U]))) for r in eq11))
-    text += fit_lines(vf) + "\n"
+    text += fit_lines(base) + "\n"
     waves_dir = os.path.join(out, "waves", "consistent_on")
     if not os.path.exists(os.path.join(waves_dir, "runs.csv")):
         return text
