@@ -144,6 +144,11 @@ int check_command(const CheckOptions& opt) {
   std::printf("  solid fraction, column %.4g\n", fraction);
   std::printf("  steps                  %.0f\n",
               std::round(c.time.duration_s / c.time.time_step_s));
+  if (c.time.max_duration_s > c.time.duration_s)
+    std::printf(
+        "  run length             %.4g s, then every %.4g s while the bed is not steady, "
+        "up to %.4g s\n",
+        c.time.duration_s, c.time.duration_s / 4.0, c.time.max_duration_s);
   return 0;
 }
 

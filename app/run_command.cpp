@@ -29,6 +29,7 @@
 #include "lfb/io/vtk_writer.hpp"
 #include "lfb/sim/bed_measurement.hpp"
 #include "lfb/sim/bed_outlook.hpp"
+#include "lfb/sim/run_length.hpp"
 #include "lfb/sim/simulation.hpp"
 #include "lfb/version.hpp"
 
@@ -60,12 +61,20 @@ std::string timeseries_row(const Simulation& sim) {
 
 class Progress {
  public:
-  Progress(bool quiet, double end_s)
+  /// From simulated time `from_s` (past 0 when resumed) to `end_s`.
+  Progress(bool quiet, double from_s, double end_s)
       : quiet_(quiet),
         tty_(::isatty(STDERR_FILENO) != 0),
+        from_s_(from_s),
         end_s_(end_s),
         start_(std::chrono::steady_clock::now()),
         last_(start_) {}
+  /// The run goes on past the end it was given: says so, on a line of its own.
+  void extend(double end_s, const std::string& why) {
+    end_s_ = end_s;
+    if (quiet_) return;
+    std::fprintf(stderr, "%slfb: %s\n", tty_ ? "\n" : "", why.c_str());
+  }
   void update(double t_s, bool final_update = false) {
     if (quiet_) return;
     const auto now = std::chrono::steady_clock::now();
@@ -74,7 +83,8 @@ class Progress {
     last_ = now;
     const double wall = std::chrono::duration<double>(now - start_).count();
     const double frac = end_s_ > 0.0 ? t_s / end_s_ : 1.0;
-    const double rate = wall > 0.0 ? t_s / wall : 0.0;  // simulated s per wall s
+    // Simulated s per wall s, of this process: a resumed run's earlier time is not its speed.
+    const double rate = wall > 0.0 ? (t_s - from_s_) / wall : 0.0;
     const double left = rate > 0.0 ? std::max(0.0, (end_s_ - t_s) / rate) : 0.0;
     if (tty_) {
       const int width = 30, filled = static_cast<int>(frac * width);
@@ -91,7 +101,7 @@ class Progress {
 
  private:
   bool quiet_, tty_;
-  double end_s_;
+  double from_s_, end_s_;
   std::chrono::steady_clock::time_point start_, last_;
 };
 
@@ -273,7 +283,6 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
       if (!opt.resume) write_vtk_frame(*vtk, *sim);
     }
 
-    Progress progress(opt.quiet, c.time.duration_s);
     const auto start = std::chrono::steady_clock::now();
     const double dt = c.time.time_step_s;
     auto every = [dt](double interval_s) {
@@ -281,7 +290,11 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
                                     1, static_cast<std::uint64_t>(std::llround(interval_s / dt)))
                               : UINT64_MAX;
     };
-    const auto total_steps = static_cast<std::uint64_t>(std::llround(c.time.duration_s / dt));
+    // The run stops at `stop`: its duration, or with time.max_duration_s the next check point
+    // while the bed has no steady state (sim/run_length.hpp).
+    const RunLength length(c.time.duration_s, c.time.max_duration_s, dt);
+    std::uint64_t stop = length.check_at_or_after(sim->step_index());
+    Progress progress(opt.quiet, sim->time_s(), static_cast<double>(stop) * dt);
     const auto sample_every = every(c.output.interval_s);
     const auto checkpoint_every = every(c.output.checkpoint_interval_s);
     const auto vtk_every = every(c.output.vtk_interval_s);
@@ -293,24 +306,36 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
     };
     started = true;
     bool interrupted = false;
-    while (sim->step_index() < total_steps) {
-      if (g_stop.load(std::memory_order_relaxed)) {
-        interrupted = true;
-        break;
+    while (true) {
+      while (sim->step_index() < stop) {
+        if (g_stop.load(std::memory_order_relaxed)) {
+          interrupted = true;
+          break;
+        }
+        sim->step();
+        meters->observe(*sim);
+        const std::uint64_t k = sim->step_index();
+        const bool sample = k % sample_every == 0 || k == stop;
+        const bool frame = vtk && k % vtk_every == 0;
+        const bool save = k % checkpoint_every == 0 && k < stop;
+        if (sample || frame || save) check_health();
+        if (sample) {
+          record.series += timeseries_row(*sim);
+          progress.update(sim->time_s());
+        }
+        if (frame) write_vtk_frame(*vtk, *sim);
+        if (save) write_checkpoint(out, c, *sim, *meters, record, seconds_since(start));
       }
-      sim->step();
-      meters->observe(*sim);
-      const std::uint64_t k = sim->step_index();
-      const bool sample = k % sample_every == 0 || k == total_steps;
-      const bool frame = vtk && k % vtk_every == 0;
-      const bool save = k % checkpoint_every == 0 && k < total_steps;
-      if (sample || frame || save) check_health();
-      if (sample) {
-        record.series += timeseries_row(*sim);
-        progress.update(sim->time_s());
-      }
-      if (frame) write_vtk_frame(*vtk, *sim);
-      if (save) write_checkpoint(out, c, *sim, *meters, record, seconds_since(start));
+      if (interrupted || stop >= length.max_steps()) break;
+      const BedReport so_far = meters->report();
+      if (so_far.steady) break;
+      stop = length.check_at_or_after(stop + 1);
+      char why[160];
+      std::snprintf(why, sizeof why,
+                    "t = %.4g s: no steady state yet; going on to t = %.4g s "
+                    "(time.max_duration_s = %.4g s)",
+                    sim->time_s(), static_cast<double>(stop) * dt, c.time.max_duration_s);
+      progress.extend(static_cast<double>(stop) * dt, why);
     }
     const double wall = record.wall_s + seconds_since(start);
     if (interrupted) {
@@ -350,6 +375,10 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
         {"particles", p.size()},
         {"steps", sim->step_index()},
         {"simulated_time_s", sim->time_s()},
+        // Past time.duration_s while the bed had no steady state (time.max_duration_s).
+        {"extended_s", static_cast<double>(sim->step_index() -
+                                           std::min(sim->step_index(), length.duration_steps())) *
+                           dt},
         {"wall_time_s", wall},
         {"resumed", opt.resume},
         {"threads", omp_get_max_threads()},
@@ -372,6 +401,11 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
     if (!opt.quiet) {
       for (const std::string& warning : report.warnings)
         std::fprintf(stderr, "lfb: warning: %s\n", warning.c_str());
+      if (!report.steady)
+        std::fprintf(stderr, "lfb: note: %s\n",
+                     length.extensible()
+                         ? "the bed did not settle by time.max_duration_s; a longer one may help"
+                         : "time.max_duration_s lets a run go on until its bed is steady");
       // The headline numbers (summary.json has them all, with more digits).
       auto pm = [](const Estimate& e) {
         char buf[64];

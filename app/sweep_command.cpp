@@ -322,7 +322,7 @@ int sweep_command(const SweepOptions& opt) {
   }
 
   // Rank 0 gathers every run's summary from the run directories.
-  std::string runs_csv = "point," + plan.key + ",seed,valid,steady_state_from_s";
+  std::string runs_csv = "point," + plan.key + ",seed,valid,steady_state_from_s,simulated_time_s";
   std::string sweep_csv = "point," + plan.key + ",seeds,valid_runs";
   for (const auto& s : summary_statistics()) {
     runs_csv += "," + s + "," + s + "_stderr";
@@ -349,7 +349,8 @@ int sweep_command(const SweepOptions& opt) {
       runs_csv += std::to_string(p) + "," + csv_text(plan.labels[p]) + "," +
                   std::to_string(plan.point_seeds[p][r.seed_index]) + "," +
                   (ok ? "true" : "false") + "," +
-                  num(summary.value("steady_state_from_s", std::nan("")));
+                  num(summary.value("steady_state_from_s", std::nan(""))) + "," +
+                  num(summary.value("simulated_time_s", std::nan("")));
       for (std::size_t k = 0; k < summary_statistics().size(); ++k) {
         const Estimate e = estimate_of(summary, summary_statistics()[k]);
         per_stat[k].push_back(e);

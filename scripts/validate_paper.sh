@@ -14,7 +14,8 @@
 # paper's sweep 15 min, paper_literal 7 and the sensitivity sweeps 17 (the default before the
 # elastic force, now no_elastic), and with the elastic force the paper's sweep 29 (14.5 for three
 # seeds, 14.5 for the 45 more at 0.08 m/s), paper_literal 6, the particle kernel 15, the waves
-# 11, the sensitivity sweeps 12 and the elastic models 12.
+# 11, the sensitivity sweeps 12 and the elastic models 12; the paper's sweep again, in one go
+# with time.max_duration_s, 27.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-runs/validation}

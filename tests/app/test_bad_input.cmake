@@ -34,6 +34,8 @@ set(cases
   "wet restitution without a liquid|contact.restitution_model|${WORK}/dry.toml,--set,contact.restitution_model=\"wet\""
   "no particle file|particles.file|${WORK}/no_file.toml"
   "output interval under a step|output.interval_s|--set,output.interval_s=1e-7"
+  "maximum duration under the duration|time.max_duration_s|--set,time.duration_s=2,--set,time.max_duration_s=1"
+  "maximum duration of a run of none|time.max_duration_s|--set,time.duration_s=0,--set,time.max_duration_s=1"
   "particle kernel of zero width|liquid.voidage_sigma_m|--set,liquid.voidage=\"particle_kernel\",--set,liquid.voidage_sigma_m=0"
   "rings thinner than half a particle|liquid.voidage_rings|--set,liquid.voidage=\"ring_cells\",--set,liquid.voidage_rings=3"
   "broken TOML|broken.toml|${WORK}/broken.toml"

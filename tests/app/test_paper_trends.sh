@@ -8,8 +8,8 @@
 #   - at each point the deviation of eps_s from Richardson-Zaki (v_inf = v_t = 0.54 m/s, n = 2.39)
 #     is no worse than docs/validation.md reports for the full sweep at that u_sf, plus an allowance
 #     for the short run's statistical error (ALLOW percentage points plus 2 standard errors).
-# A run flagged only because the steady-state detector found no steady state is run again from the
-# same start for twice as long, and must then be valid (below).
+# A run whose bed has no steady state at 12 s goes on (time.max_duration_s = 24 in
+# paper_trends.toml, checked every 3 s) and must then be valid (below).
 # And the cell artefact (physics.md section 9): the paper's literal liquid model (own-cell voidage,
 # fluctuations redrawn every interval, Eq. 11, no elastic force) at u_sf = 0.24 m/s layers the
 # bed, and the run says so (the empty-cell flag), where the default at the same u_sf raises none
@@ -26,31 +26,13 @@ rm -rf "$work" && mkdir -p "$work"
 # MSER's prescription is then a longer run. A stationary series as correlated as the bed height at
 # u_sf >= 0.24 m/s (tau_int about 1.3 s of a 12 s run) is flagged so in about 2% of runs (AR(1)
 # with tau_int = 132 samples, 1200 samples, 4000 replicas: 2.0%), so one of the 6 runs here at
-# those velocities is flagged in about one engine change in nine that moves the bits
-# (1 - 0.98^6). Such a run, and only such a run (its one warning that one), is run again from the same start (the same bits up to 12 s) for 24 s,
-# and it then counts as valid only if the longer run raises no flag at all. The trend checks below use the
-# sweep's own 12 s statistics either way.
-steady_only='"no steady state detected'
-rescued=()
-for summary in "$work"/sweep/point_*/seed_*/summary.json; do
-  grep -q '"valid": false' "$summary" || continue
-  run=$(dirname "$summary")
-  # The warnings list holds that one line and nothing else?
-  if [[ $(awk '/"warnings": \[/ { on = 1; next } on && /\]/ { exit } on { n++ } END { print n + 0 }' "$summary") != 1 ]] ||
-    ! grep -q "$steady_only" "$summary"; then
-    continue
-  fi
-  echo "${run#"$work/sweep/"}: no steady state in 12 s; running it for 24 s"
-  "$lfb" run "$run/case.toml" --out "$run.24s" --quiet --set time.duration_s=24
-  if grep -q '"valid": true' "$run.24s/summary.json"; then
-    point=$(basename "$(dirname "$run")")
-    rescued+=("${point#point_}")
-  else
-    echo "  still flagged after 24 s:"
-    awk '/"warnings": \[/ { on = 1; next } on && /\]/ { exit } on' "$run.24s/summary.json"
-  fi
-done
-printf '%s\n' "${rescued[@]}" >"$work/rescued.txt"
+# those velocities would be flagged in about one engine change in nine that moves the bits
+# (1 - 0.98^6). Such a run goes on past 12 s by itself (paper_trends.toml) and its statistics are
+# those of the longer run; every other run is the same bits as without the extension.
+awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+         $col["simulated_time_s"] > 12.0001 {
+           print "point " $1 ", seed " $col["seed"] ": not steady at 12 s, went on to " $col["simulated_time_s"] " s"
+         }' "$work/sweep/runs.csv"
 
 # The full sweep's deviations: the rows of the table after the marker in docs/validation.md,
 # "| u_sf | eps_s ± stderr | ... | vs R-Z |", the sixth cell.
@@ -60,12 +42,10 @@ awk -F'|' '/<!-- expansion-table: default -->/ { on = 1; next }
 [[ -s $work/full_deviation.txt ]] || { echo "no expansion table in docs/validation.md"; exit 1; }
 
 awk -v allow="$ALLOW" '
-  FILENAME ~ /rescued.txt$/ { if ($1 != "") rescued[$1 + 0] += 1; next }
   FILENAME ~ /full_deviation.txt$/ { full[$1 + 0] = $2; next }
   FNR == 1 { FS = ","; $0 = $0; for (i = 1; i <= NF; ++i) col[$i] = i; next }
   {
     n += 1
-    valid_longer[n] = rescued[n - 1] + 0  # the rows are the points, point_00 first
     u[n] = $col["liquid.superficial_velocity_m_s"]
     es[n] = $col["bed.solid_fraction"]; se[n] = $col["bed.solid_fraction_stderr"]
     f[n] = $col["wall_collision_frequency_hz"]
@@ -80,8 +60,8 @@ awk -v allow="$ALLOW" '
       rz = 1 - exp(log(u[i] / 0.54) / 2.39)
       dev = 100 * (es[i] / rz - 1)
       key = u[i] + 0
-      printf "%6.2f %8.4f %8.4f %+8.1f %8s %9.0f %9.3f %3d/%d\n", u[i], es[i], rz, dev, full[key], f[i], pc[i], valid[i] + valid_longer[i], seeds[i]
-      if (valid[i] + valid_longer[i] != seeds[i]) fail("u_sf = " u[i] ": " seeds[i] - valid[i] - valid_longer[i] " run(s) flagged (summary.json warnings)")
+      printf "%6.2f %8.4f %8.4f %+8.1f %8s %9.0f %9.3f %3d/%d\n", u[i], es[i], rz, dev, full[key], f[i], pc[i], valid[i], seeds[i]
+      if (valid[i] != seeds[i]) fail("u_sf = " u[i] ": " seeds[i] - valid[i] " run(s) flagged (summary.json warnings)")
       if (i > 1 && !(es[i] < es[i - 1])) fail("the bed does not expand from u_sf = " u[i - 1] " to " u[i])
       if (u[i] >= 0.2 && i > 1 && u[i - 1] >= 0.2 && !(f[i] < f[i - 1]))
         fail("f_pw does not rise with eps_s between u_sf = " u[i] " and " u[i - 1])
@@ -96,7 +76,7 @@ awk -v allow="$ALLOW" '
     if (imax == 1 || imax == n) fail("the collisional pressure peaks at the end of the sweep (u_sf = " u[imax] "), not inside it")
     if (!bad) print "all trends hold"
     exit bad
-  }' "$work/rescued.txt" "$work/full_deviation.txt" "$work/sweep/sweep.csv"
+  }' "$work/full_deviation.txt" "$work/sweep/sweep.csv"
 
 "$lfb" run --out "$work/layering" --quiet --set liquid.superficial_velocity_m_s=0.24 \
   --set liquid.voidage=own_cell --set liquid.fluctuations=redraw --set liquid.mean_velocity=interstitial \

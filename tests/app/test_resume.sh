@@ -102,6 +102,31 @@ for f in particles.csv timeseries.csv profiles.csv; do
   cmp -s "$work/modes_ref/$f" "$work/modes/$f" || { echo "$f differs (wet, friction, interval, redraw)"; exit 1; }
 done
 
+# A run that goes on past its duration while its bed is not steady (time.max_duration_s): the
+# default case's bed is still settling at 2 s and steady before 6 s. Killed inside the extension
+# (after a checkpoint past 2 s) and resumed, it stops at the same check and gives the same bits.
+ext=(--set time.duration_s=2.0 --set time.max_duration_s=6.0 --set output.checkpoint_interval_s=0.25
+     --set output.collisions=true --quiet)
+"$lfb" run --out "$work/ext_ref" "${ext[@]}"
+summary_number() { grep -o "\"$2\": [0-9.e+-]*" "$1/summary.json" | head -1 | awk '{print $2}'; }
+ran=$(summary_number "$work/ext_ref" simulated_time_s)
+awk -v t="$ran" 'BEGIN { exit !(t > 2.0 && t <= 6.0) }' ||
+  { echo "the extended run stopped at t = $ran s, expected past 2 s and at most 6 s"; exit 1; }
+grep -q '"steady_state": "steady"' "$work/ext_ref/summary.json" ||
+  { echo "the extended run ended without a steady state"; exit 1; }
+"$lfb" run --out "$work/ext" "${ext[@]}" & pid=$!
+for _ in $(seq 1 60000); do
+  last=$(ls "$work/ext/checkpoint/"*.ckpt 2>/dev/null | sort | tail -1 || true)
+  [[ -n $last && $(basename "$last") > step_000000200000.ckpt ]] && break
+  kill -0 "$pid" 2>/dev/null || break
+  sleep 0.01
+done
+kill -KILL "$pid" 2>/dev/null || true; wait "$pid" 2>/dev/null || true
+[ ! -f "$work/ext/summary.json" ] || { echo "the extended run finished before it was killed"; exit 1; }
+"$lfb" resume "$work/ext" --quiet
+same "$work/ext_ref" "$work/ext"
+echo "extended to t = $ran s, killed past 2 s, resumed: identical"
+
 # An interrupted run is not overwritten by a new one without --force.
 stop_after_first_checkpoint KILL "$lfb" "$work/half" "${opts[@]}"
 status=0; "$lfb" run --out "$work/half" "${opts[@]}" 2>/dev/null || status=$?

@@ -382,6 +382,7 @@ Case parse_case(std::string_view text, const std::string& source,
   {
     Section s(sub(root, "time", source), "time.", source);
     c.time.duration_s = s.number("duration_s", c.time.duration_s, kNonNegative);
+    c.time.max_duration_s = s.number("max_duration_s", c.time.max_duration_s, kNonNegative);
     c.time.time_step_s = s.number("time_step_s", c.time.time_step_s, kPositive);
     s.finish();
   }
@@ -540,6 +541,14 @@ void validate(const Case& c) {
       throw InputError("liquid.update_interval_s",
                        "must be at least one time step (" + fmt_num(c.time.time_step_s) + " s)");
   }
+  if (c.time.max_duration_s > 0.0 && c.time.duration_s <= 0.0)
+    throw InputError("time.max_duration_s",
+                     "needs time.duration_s > 0 (the run is checked for a steady state at its "
+                     "duration and every quarter of it after)");
+  if (c.time.max_duration_s > 0.0 && c.time.max_duration_s < c.time.duration_s)
+    throw InputError("time.max_duration_s",
+                     fmt_num(c.time.max_duration_s) + " s is shorter than time.duration_s (" +
+                         fmt_num(c.time.duration_s) + " s); 0 turns the extension off");
   if (c.output.interval_s < c.time.time_step_s)
     throw InputError("output.interval_s",
                      "must be at least one time step (" + fmt_num(c.time.time_step_s) + " s)");
@@ -623,7 +632,8 @@ std::string to_toml(const Case& c) {
     << "\naxial_to_radial_ratio = " << l.axial_to_radial_ratio
     << "\nmin_liquid_fraction = " << l.min_liquid_fraction << "\n\n";
   o << "[gravity]\nacceleration_m_s2 = " << c.gravity.acceleration_m_s2 << "\n\n";
-  o << "[time]\nduration_s = " << c.time.duration_s << "\ntime_step_s = " << c.time.time_step_s
+  o << "[time]\nduration_s = " << c.time.duration_s
+    << "\nmax_duration_s = " << c.time.max_duration_s << "\ntime_step_s = " << c.time.time_step_s
     << "\n\n";
   o << "[output]\ninterval_s = " << c.output.interval_s
     << "\ncollisions = " << (c.output.collisions ? "true" : "false")

@@ -588,20 +588,28 @@ PlotReport plot_sweep(const fs::path& dir, const PlotOptions& options) {
     const std::string name = "fig4b_granular_pressure";
     DatTable table;
     const int x = eps_s_table(table), xe = x + 1;
-    auto pair = [&](const std::string& key, const std::string& what) {
+    // The largest of the collisional part, Eq. 19 and the kinetic-theory models: the scale of
+    // the second panel (Batchelor's model and the enduring contacts of a dense bed reach 10-100
+    // times higher and would leave these, and the collisional maximum, in the bottom tenth).
+    double small_max = 0.0;
+    auto pair = [&](const std::string& key, const std::string& what, bool small = false) {
       const auto v = stat(key);
       const int k = table.add(what + " = " + key + " [Pa]", v);
       table.add_error("its standard error", v, stat_err(key));
+      if (small)
+        for (double p : v)
+          if (std::isfinite(p)) small_max = std::max(small_max, p);
       return k;
     };
     const int direct = pair("granular_pressure_pa.direct", "direct wall stress");
-    const int coll = pair("granular_pressure_pa.collisional", "its collisional part");
+    const int coll = pair("granular_pressure_pa.collisional", "its collisional part", true);
     pair("granular_pressure_pa.enduring", "its enduring part");
-    const int eq19 = pair("granular_pressure_pa.eq19", "Eq. 19, mean wall-normal impact speed");
+    const int eq19 =
+        pair("granular_pressure_pa.eq19", "Eq. 19, mean wall-normal impact speed", true);
     pair("granular_pressure_pa.eq19_mean_speed", "Eq. 19, mean particle speed");
     const int batch = pair("models_pa.batchelor", "Batchelor (Eqs. 1-2)");
-    const int dg = pair("models_pa.ding_gidaspow", "Ding-Gidaspow (Eq. 3)");
-    const int wg = pair("models_pa.wang_ge", "Wang-Ge (Eq. 6)");
+    const int dg = pair("models_pa.ding_gidaspow", "Ding-Gidaspow (Eq. 3)", true);
+    const int wg = pair("models_pa.wang_ge", "Wang-Ge (Eq. 6)", true);
     table.sort_by(x);
     Clauses c(table, name + ".dat", warnings, name);
     c.add(x, direct, cols(x, direct, xe, direct + 1), with("xyerrorbars pt 7 ps 1.3 lw 1.5", kBlue),
@@ -617,15 +625,33 @@ PlotReport plot_sweep(const fs::path& dir, const PlotOptions& options) {
           "Ding-Gidaspow (Eq. 3)" + g0, "models_pa.ding_gidaspow");
     c.add(x, wg, cols(x, wg), with("linespoints pt 12 ps 0.8 lw 2 dt 4", kOrange),
           "Wang-Ge (Eq. 6)" + g0, "models_pa.wang_ge");
+    const std::string title =
+        "Figure 4B of the paper: granular pressure vs. solid volume fraction ε_s - DEM against "
+        "the models";
+    const bool zoom = small_max > 0.0;
     std::string body = kCommon;
-    body +=
-        "set title \"Figure 4B of the paper: granular pressure vs. solid volume fraction ε_s - "
-        "DEM against the models\"\n";
+    if (zoom)
+      body += "set multiplot layout 2,1 title \"" + title +
+              "\"\nset title \"everything, on one linear scale (as the paper draws it)\"\n";
+    else
+      body += "set title \"" + title + "\"\n";
     body += xlabel + "set ylabel \"granular pressure P_s [Pa]\"\n";
     body += "set key top left\nset yrange [0:*]\nset offsets 0, 0, graph 0.45, 0\n";
     body += plot_command(c.list());
-    figures.push_back({{name, "Figure 4B of the paper, granular pressure", body},
-                       table.text("DEM points of " + csv_path.string() + ", by solid fraction")});
+    if (zoom) {
+      // The same curves (the key above says which is which) on the scale of the collisional part
+      // and the kinetic-theory models; what lies above it (direct in a dense bed, Batchelor) is
+      // cut off in this panel.
+      const double top = 1.6 * small_max;
+      body += "set title \"the same up to " + number(top, 3) +
+              " Pa: the collisional part, Eq. 19, Ding-Gidaspow and Wang-Ge\"\n";
+      body += "unset key\nset yrange [0:" + number(top, 6) + "]\nset offsets 0, 0, 0, 0\n";
+      body += plot_command(c.list());
+      body += "unset multiplot\n";
+    }
+    figures.push_back(
+        {{name, "Figure 4B of the paper, granular pressure", body, 800, zoom ? 1000 : 600},
+         table.text("DEM points of " + csv_path.string() + ", by solid fraction")});
   }
 
   // Figure 5: wall collision frequency against ε_s.

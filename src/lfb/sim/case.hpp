@@ -57,6 +57,9 @@ struct Case {
   };
   struct Time {
     double duration_s = 1.0;
+    /// 0: the run stops at duration_s. Otherwise it goes on while the bed has no steady state,
+    /// checked every duration_s / 4, up to this (sim/run_length.hpp).
+    double max_duration_s = 0.0;
     double time_step_s = 1e-5;
   };
   struct Output {
