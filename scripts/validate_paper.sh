@@ -15,7 +15,8 @@
 # elastic force, now no_elastic), and with the elastic force the paper's sweep 29 (14.5 for three
 # seeds, 14.5 for the 45 more at 0.08 m/s), paper_literal 6, the particle kernel 15, the waves
 # 11, the sensitivity sweeps 12 and the elastic models 12; the paper's sweep again, in one go
-# with time.max_duration_s, 27.
+# with time.max_duration_s, 27, and the elastic models over the whole sweep 24 (the tests sharing
+# the machine), 11.5, 14 and 18.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-runs/validation}

@@ -569,7 +569,7 @@ def bed_height_table(out):
 
 def elastic_tables(out, base, before):
     """The elastic force: the voidage models with it (the default OUT/paper, OUT/elastic_particle_kernel
-    and the screens in OUT/elastic_models/, cases/paper/elastic_models.toml) against Richardson-Zaki,
+    and the other models in OUT/elastic_models/, cases/paper/elastic_models.toml) against Richardson-Zaki,
     and the default against the default before it, OUT/no_elastic (no elastic force, the particle
     kernel), point by point."""
     us = [r[U] for r in base]
@@ -577,7 +577,7 @@ def elastic_tables(out, base, before):
               ("elastic_particle_kernel", "particle kernel σ = 1 d")]
     edir = os.path.join(out, "elastic_models")
     for name in sorted(os.listdir(edir)) if os.path.isdir(edir) else []:
-        models.append((os.path.join("elastic_models", name), name.replace("_", " ") + " (15 s)"))
+        models.append((os.path.join("elastic_models", name), name.replace("_", " ")))
     body = []
     for path, name in models:
         rows, devs, flagged = model_deviations(out, path, us)
