@@ -306,6 +306,7 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
     };
     started = true;
     bool interrupted = false;
+    std::optional<BedReport> steady_report;  // the check that found the steady state: the final one
     while (true) {
       while (sim->step_index() < stop) {
         if (g_stop.load(std::memory_order_relaxed)) {
@@ -327,8 +328,10 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
         if (save) write_checkpoint(out, c, *sim, *meters, record, seconds_since(start));
       }
       if (interrupted || stop >= length.max_steps()) break;
-      const BedReport so_far = meters->report();
-      if (so_far.steady) break;
+      if (BedReport so_far = meters->report(); so_far.steady) {
+        steady_report = std::move(so_far);
+        break;
+      }
       stop = length.check_at_or_after(stop + 1);
       char why[160];
       std::snprintf(why, sizeof why,
@@ -355,7 +358,7 @@ int execute_run(const LoadedCase& loaded, Particles initial, const fs::path& out
     }
     progress.update(sim->time_s(), true);
 
-    const BedReport report = meters->report();
+    const BedReport report = steady_report ? std::move(*steady_report) : meters->report();
     write_file_atomically(out / "timeseries.csv", record.series);
     write_file_atomically(out / "profiles.csv", profiles_csv(report));
     if (c.output.collisions) write_file_atomically(out / "collisions.csv", record.collisions);
