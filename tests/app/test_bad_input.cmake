@@ -113,7 +113,6 @@ set(cases
   "a fluctuation held past the interval|liquid.fluctuation_update_steps|--set,liquid.fluctuation_update_steps=1001"
   "a fluctuation updated every 0 steps|liquid.fluctuation_update_steps|--set,liquid.fluctuation_update_steps=0"
   "a grid shifted by a whole cell|liquid.cell_shift_fraction|--set,liquid.cell_shift_fraction=1"
-  "a shifted grid under the liquid's momentum|liquid.cell_shift_fraction|--set,liquid.cell_shift_fraction=0.5,--set,liquid.formulation=\"pressure_gradient\""
   "a shifted grid under the ring flux split|liquid.cell_shift_fraction|--set,liquid.cell_shift_fraction=0.5,--set,liquid.voidage=\"ring_cells\",--set,liquid.ring_flux=\"equal_pressure_gradient\""
   "mean pressure share without the drag over eps|liquid.pressure_share_slip|--set,liquid.pressure_share_slip=\"mean\",--set,liquid.formulation=\"pressure_gradient\""
   "mean pressure share with a held coefficient|liquid.pressure_share_slip|--set,liquid.pressure_share_slip=\"mean\",--set,liquid.drag_coefficient_update=\"interval\""
@@ -184,7 +183,6 @@ set(cases
   "a cell taller than the column|liquid.cell_height_m: is taller than the column|--set,liquid.cell_height_m=1"
   "no gravity under a liquid|gravity.acceleration_m_s2: must be > 0 with a liquid|--set,gravity.acceleration_m_s2=0"
   "the liquid updated within a step|liquid.update_interval_s: must be at least one time step (1e-05 s)|--set,liquid.update_interval_s=1e-6"
-  "a shifted grid under added mass|liquid.cell_shift_fraction: a shifted grid needs whole cells|--set,liquid.cell_shift_fraction=0.5,--set,liquid.added_mass=\"zuber\""
   # [gravity]
   "a string for g|gravity.acceleration_m_s2: must be a number, got string|--set,gravity.acceleration_m_s2=\"9.81\""
   "a negative g|gravity.acceleration_m_s2: must be >= 0, got -9.81|--set,gravity.acceleration_m_s2=-9.81"

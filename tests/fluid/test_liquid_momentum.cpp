@@ -36,66 +36,69 @@ Particles bed() {
 }
 
 // In still liquid with no drag, −∂p/∂z is ρ_L g everywhere and every particle feels exactly
-// Archimedes' ρ_L g V_p: the smoothing moves the cells' content without making or losing any.
+// Archimedes' ρ_L g V_p: the smoothing moves the cells' content without making or losing any,
+// on whole cells and on a grid shifted so that the end cells are cut (0.3 and 0.7 of a cell).
 TEST(LiquidMomentum, StillLiquidGivesEveryParticleArchimedesBuoyancy) {
-  for (double sigma : {0.0, 0.008, 0.02}) {
-    Particles p = bed();
-    AxialCells cells(kColumn, 0.012);
-    cells.update(p);
-    LiquidMomentum m(settings(0.0, sigma), cells, 0.008);
-    m.update_interval(p, cells);
-    std::vector<double> fz(p.size(), 0.0);
-    p.fz = fz;
-    m.add_pressure_forces(p, std::vector<double>(p.size(), 0.0));
-    for (std::size_t i = 0; i < p.size(); ++i)
-      EXPECT_NEAR(p.fz[i], kRho * kG * volume(p.radius[i]), 1e-12 * kRho * kG * volume(0.004))
-          << "sigma " << sigma << ", particle " << i;
-    EXPECT_NEAR(m.dynamic_pressure_drop_pa(), 0.0, 1e-9);
-  }
+  for (double shift : {0.0, 0.3})
+    for (double sigma : {0.0, 0.008, 0.02}) {
+      Particles p = bed();
+      AxialCells cells(kColumn, 0.012, shift);
+      cells.update(p);
+      LiquidMomentum m(settings(0.0, sigma), cells, 0.008);
+      m.update_interval(p, cells);
+      std::vector<double> fz(p.size(), 0.0);
+      p.fz = fz;
+      m.add_pressure_forces(p, std::vector<double>(p.size(), 0.0));
+      for (std::size_t i = 0; i < p.size(); ++i)
+        EXPECT_NEAR(p.fz[i], kRho * kG * volume(p.radius[i]), 1e-12 * kRho * kG * volume(0.004))
+            << "shift " << shift << ", sigma " << sigma << ", particle " << i;
+      EXPECT_NEAR(m.dynamic_pressure_drop_pa(), 0.0, 1e-9);
+    }
 }
 
 // Summed over the column, the pressure force on the particles and on the liquid is A times the
 // pressure drop: Σ V_cell (−∂p/∂z) = F_p + ρ_L g V_liquid + Σ drag + Σ V_cell ρ_L[inertia],
-// to round-off, for a moving bed (solid flux, liquid inertia) and any drag.
+// to round-off, for a moving bed (solid flux, liquid inertia) and any drag, on whole cells and
+// on a shifted grid (its cut end cells counted by their volume inside the column).
 TEST(LiquidMomentum, ThePhasesExchangeMomentumWithoutLoss) {
-  for (double sigma : {0.0, 0.008}) {
-    Particles p = bed();
-    CounterRng rng(3, RandomPurpose::test, 0, 0);
-    for (std::size_t i = 0; i < p.size(); ++i)
-      p.vz[i] = 0.05 * rng.normal();
-    AxialCells cells(kColumn, 0.012);
-    cells.update(p);
-    LiquidMomentum m(settings(0.2, sigma), cells, 0.008);
-    m.update_interval(p, cells);
-    for (std::size_t i = 0; i < p.size(); ++i)
-      p.z[i] += 0.01 * p.vz[i];  // an interval later: the time term too
-    cells.update(p);
-    m.update_interval(p, cells);
-    std::vector<double> drag(p.size());
-    double drag_sum = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      drag[i] = 4e-3 * (1.0 + rng.normal());
-      drag_sum += drag[i];
-      p.fz[i] = 0.0;
+  for (double shift : {0.0, 0.5})
+    for (double sigma : {0.0, 0.008}) {
+      Particles p = bed();
+      CounterRng rng(3, RandomPurpose::test, 0, 0);
+      for (std::size_t i = 0; i < p.size(); ++i)
+        p.vz[i] = 0.05 * rng.normal();
+      AxialCells cells(kColumn, 0.012, shift);
+      cells.update(p);
+      LiquidMomentum m(settings(0.2, sigma), cells, 0.008);
+      m.update_interval(p, cells);
+      for (std::size_t i = 0; i < p.size(); ++i)
+        p.z[i] += 0.01 * p.vz[i];  // an interval later: the time term too
+      cells.update(p);
+      m.update_interval(p, cells);
+      std::vector<double> drag(p.size());
+      double drag_sum = 0.0;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        drag[i] = 4e-3 * (1.0 + rng.normal());
+        drag_sum += drag[i];
+        p.fz[i] = 0.0;
+      }
+      m.add_pressure_forces(p, drag);
+      double total = 0.0, liquid_volume = 0.0;
+      for (std::size_t k = 0; k < cells.count(); ++k) {
+        total += cells.cell_volume_m3(k) * m.pressure_gradient_pa_m()[k];
+        liquid_volume += cells.cell_volume_m3(k) * m.liquid_fraction()[k];
+      }
+      const double exchanged = m.pressure_force_on_particles_n() + kRho * kG * liquid_volume +
+                               drag_sum + m.inertia_force_n();
+      EXPECT_NEAR(total, exchanged, 1e-12 * total) << "shift " << shift << ", sigma " << sigma;
+      // The bed moves, so the liquid accelerates from cell to cell; over the column the inertia
+      // sums to the solids' momentum change (none here) and the flux of pure liquid in and out.
+      double largest = 0.0;
+      for (double a : m.inertia_n_m3())
+        largest = std::max(largest, std::abs(a));
+      EXPECT_GT(largest, 1.0) << "N/m^3";
+      EXPECT_NEAR(m.inertia_force_n(), 0.0, 1e-12);
     }
-    m.add_pressure_forces(p, drag);
-    const double h = cells.cell_height_m(), area = kColumn.cross_section_m2();
-    double total = 0.0, liquid_volume = 0.0;
-    for (std::size_t k = 0; k < cells.count(); ++k) {
-      total += area * h * m.pressure_gradient_pa_m()[k];
-      liquid_volume += area * h * m.liquid_fraction()[k];
-    }
-    const double exchanged = m.pressure_force_on_particles_n() + kRho * kG * liquid_volume +
-                             drag_sum + m.inertia_force_n();
-    EXPECT_NEAR(total, exchanged, 1e-12 * total) << "sigma " << sigma;
-    // The bed moves, so the liquid accelerates from cell to cell; over the column the inertia
-    // sums to the solids' momentum change (none here) and the flux of pure liquid in and out.
-    double largest = 0.0;
-    for (double a : m.inertia_n_m3())
-      largest = std::max(largest, std::abs(a));
-    EXPECT_GT(largest, 1.0) << "N/m^3";
-    EXPECT_NEAR(m.inertia_force_n(), 0.0, 1e-12);
-  }
 }
 
 // The time term, implicit: a bed of one solid fraction ε_s from the bottom to the lid, pushed

@@ -24,10 +24,15 @@ LiquidMomentum::LiquidMomentum(const LiquidMomentumSettings& s, const AxialCells
                                double max_diameter_m)
     : s_(s),
       cells_(cells.count()),
+      grid_(cells.grid()),
       h_(cells.cell_height_m()),
-      cell_volume_m3_(cells.cell_volume_m3()),
-      column_height_m_(cells.cell_height_m() * static_cast<double>(cells.count())),
       span_(static_cast<std::size_t>(std::floor(max_diameter_m / cells.cell_height_m())) + 2) {
+  volume_m3_.resize(cells_);
+  inside_.resize(cells_);
+  for (std::size_t k = 0; k < cells_; ++k) {
+    volume_m3_[k] = cells.cell_volume_m3(k);
+    inside_[k] = volume_m3_[k] / cells.cell_volume_m3();
+  }
   build_smoothing(s.sigma_m);
   for (auto* a : {&eps_, &q_, &u_, &convection_, &acceleration_, &drag_, &smoothed_drag_,
                   &time_term_, &gradient_, &read_, &rhs_})
@@ -48,15 +53,15 @@ void LiquidMomentum::build_smoothing(double sigma) {
   const auto reach = static_cast<std::size_t>(std::floor(kTruncation * sigma / h_));
   band_ = std::min(cells_, 2 * reach + 1);
   weight_.assign(cells_ * band_, 0.0);
-  const double H = column_height_m_;
+  const double H = grid_.lid_m;
   for (std::size_t j = 0; j < cells_; ++j) {
     const std::size_t lo = j > reach ? j - reach : 0, hi = std::min(cells_, j + reach + 1);
     lo_[j] = static_cast<std::uint32_t>(lo);
     width_[j] = static_cast<std::uint32_t>(hi - lo);
-    const double zj = (static_cast<double>(j) + 0.5) * h_;
+    const double zj = grid_.centre_m(j);
     double total = 0.0;
     for (std::size_t k = lo; k < hi; ++k) {
-      const double zk = (static_cast<double>(k) + 0.5) * h_;
+      const double zk = grid_.centre_m(k);
       double w = 0.0;
       // The source and its mirror images in the bottom and the lid: what the Gaussian would
       // spread outside the column stays in it.
@@ -64,6 +69,7 @@ void LiquidMomentum::build_smoothing(double sigma) {
         const double u = (zk - image) / sigma;
         if (std::abs(u) <= kTruncation) w += std::exp(-0.5 * u * u);
       }
+      w *= inside_[k];  // a cut cell takes its part of what a whole one would
       weight_[j * band_ + (k - lo)] = w;
       total += w;
     }
@@ -92,30 +98,34 @@ void LiquidMomentum::smooth_transposed(const std::vector<double>& in,
 }
 
 void LiquidMomentum::update_interval(const Particles& p, const AxialCells& cells) {
+  // Volumes (in whole cells) are smoothed, then each over its cell's own.
   std::vector<double> raw(cells_);
   for (std::size_t k = 0; k < cells_; ++k)
-    raw[k] = cells.solid_fraction(k);
+    raw[k] = cells.solid_fraction(k) * inside_[k];
   smooth(raw, eps_);
   for (std::size_t k = 0; k < cells_; ++k) {
-    eps_[k] = 1.0 - eps_[k];
+    eps_[k] = 1.0 - eps_[k] / inside_[k];
     if (!(eps_[k] > 0.0))
       throw SimulationError("the liquid's momentum: a cell holds no liquid (solid fraction " +
-                            std::to_string(1.0 - eps_[k]) + " at z = " +
-                            std::to_string((static_cast<double>(k) + 0.5) * h_) + " m)");
+                            std::to_string(1.0 - eps_[k]) +
+                            " at z = " + std::to_string(grid_.centre_m(k)) + " m)");
   }
   update_convection(cells);
   update_caps(p);
 }
 
 void LiquidMomentum::update_convection(const AxialCells& cells) {
-  smooth(cells.solid_volume_fluxes(), q_);
+  std::vector<double> raw(cells_);
+  for (std::size_t k = 0; k < cells_; ++k)
+    raw[k] = cells.solid_volume_fluxes()[k] * inside_[k];
+  smooth(raw, q_);
   const double u_sf = s_.superficial_velocity_m_s, rho = s_.density_kg_m3;
   for (std::size_t k = 0; k < cells_; ++k) {
-    q_[k] = u_sf - q_[k];  // continuity: ε u + j_s = u_sf
+    q_[k] = u_sf - q_[k] / inside_[k];  // continuity: ε u + j_s = u_sf
     u_[k] = q_[k] / eps_[k];
   }
   // Momentum flux ρ q²/ε through the faces: pure liquid at u_sf below the distributor and above
-  // the lid, the mean of the two cells between them.
+  // the lid, the mean of the two cells between them; over each cell's height in the column.
   auto flux = [&](std::size_t face) {
     if (face == 0 || face == cells_) return u_sf * u_sf;
     return 0.5 * (q_[face - 1] * u_[face - 1] + q_[face] * u_[face]);
@@ -125,7 +135,7 @@ void LiquidMomentum::update_convection(const AxialCells& cells) {
     return k + 1 == cells_ ? u_sf : u_[k + 1];
   };
   for (std::size_t k = 0; k < cells_; ++k) {
-    convection_[k] = s_.inertia ? rho * (flux(k + 1) - flux(k)) / h_ : 0.0;
+    convection_[k] = s_.inertia ? rho * (flux(k + 1) - flux(k)) / (h_ * inside_[k]) : 0.0;
     acceleration_[k] = u_[k] * (velocity(k, false) - velocity(k, true)) / (2.0 * h_);
   }
 }
@@ -139,7 +149,7 @@ void LiquidMomentum::update_caps(const Particles& p) {
   row_.assign(n * row_width_, 0.0);
   const auto last = static_cast<double>(cells_ - 1);
   parallel_for(n, [&](std::size_t i) {
-    const double z = p.z[i], r = p.radius[i];
+    const double z = p.z[i] - grid_.origin_m, r = p.radius[i];  // above the first face
     const auto cell = [&](double zz) {
       return static_cast<std::size_t>(std::clamp(std::floor(zz / h_), 0.0, last));
     };
@@ -176,7 +186,7 @@ void LiquidMomentum::factorize(const Particles& p, const std::vector<double>& ad
   const std::size_t nc = cells_;
   factor_.assign(nc * nc, 0.0);
   for (std::size_t l = 0; l < nc; ++l)
-    factor_[l * nc + l] = s_.inertia ? cell_volume_m3_ * eps_[l] / s_.density_kg_m3 : 1.0;
+    factor_[l * nc + l] = s_.inertia ? volume_m3_[l] * eps_[l] / s_.density_kg_m3 : 1.0;
   if (!s_.inertia) return;  // no time term: K is never used
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double inv_m = 1.0 / (p.mass[i] + (added_mass_kg.empty() ? 0.0 : added_mass_kg[i]));
@@ -213,7 +223,7 @@ void LiquidMomentum::add_pressure_forces(Particles& p, const std::vector<double>
   smooth(drag_, smoothed_drag_);
   const double hydrostatic = s_.density_kg_m3 * s_.gravity_m_s2;
   for (std::size_t k = 0; k < cells_; ++k)
-    gradient_[k] = hydrostatic + (smoothed_drag_[k] / cell_volume_m3_ + convection_[k]) / eps_[k];
+    gradient_[k] = hydrostatic + (smoothed_drag_[k] / volume_m3_[k] + convection_[k]) / eps_[k];
   smooth_transposed(gradient_, read_);
   force_z_.resize(n);
   parallel_for(n, [&](std::size_t i) {
@@ -282,17 +292,18 @@ double LiquidMomentum::liquid_acceleration_at(std::size_t i) const {
 
 double LiquidMomentum::dynamic_pressure_drop_pa() const {
   const double hydrostatic = s_.density_kg_m3 * s_.gravity_m_s2;
-  return ordered_sum(cells_, [&](std::size_t k) { return h_ * (gradient_[k] - hydrostatic); });
+  return ordered_sum(cells_,
+                     [&](std::size_t k) { return h_ * inside_[k] * (gradient_[k] - hydrostatic); });
 }
 
 double LiquidMomentum::inertia_force_n() const {
   return ordered_sum(
-      cells_, [&](std::size_t k) { return cell_volume_m3_ * (convection_[k] + time_term_[k]); });
+      cells_, [&](std::size_t k) { return volume_m3_[k] * (convection_[k] + time_term_[k]); });
 }
 
 double LiquidMomentum::inertia_force_on_particles_n() const {
   return ordered_sum(cells_, [&](std::size_t k) {
-    return cell_volume_m3_ * (1.0 - eps_[k]) * (convection_[k] + time_term_[k]) / eps_[k];
+    return volume_m3_[k] * (1.0 - eps_[k]) * (convection_[k] + time_term_[k]) / eps_[k];
   });
 }
 

@@ -16,6 +16,11 @@
 // change it feeds the particles' velocity change back one interval late and grows without bound
 // in a packed bed; it is solved implicitly instead, (m + M) a = F, by the Woodbury identity on the
 // cells: a = m⁻¹(F − B y), (V E/ρ_L + Bᵀ m⁻¹ B) y = Bᵀ m⁻¹ F, one Cholesky factor per interval.
+//
+// On a shifted grid (docs/artefact_flag.md) the end cells are cut by the bottom and the lid. S
+// then smooths volumes, each target's Gaussian weight times its part of a whole cell, and every
+// cell's fraction is its smoothed volume over its own: the exchange stays exact. On whole cells
+// these factors are exactly 1 and the arithmetic is that of the unshifted grid.
 
 #include <cstddef>
 #include <cstdint>
@@ -89,8 +94,11 @@ class LiquidMomentum {
 
   LiquidMomentumSettings s_;
   std::size_t cells_ = 0;
-  double h_ = 0.0, cell_volume_m3_ = 0.0, column_height_m_ = 0.0;
-  std::size_t span_ = 1;  // most cells one particle reaches
+  AxialGrid grid_;
+  double h_ = 0.0;
+  std::vector<double> volume_m3_;  // each cell's volume inside the column
+  std::vector<double> inside_;     // its share of a whole cell (1 but for cut end cells)
+  std::size_t span_ = 1;           // most cells one particle reaches
   // S by source cell j: targets [lo_[j], lo_[j] + width_[j]), weights from weight_[j * band_].
   std::vector<std::uint32_t> lo_, width_;
   std::vector<double> weight_;

@@ -639,14 +639,7 @@ void validate_liquid_momentum(const LiquidSettings& l) {
     throw InputError("liquid.ring_flux",
                      "\"equal_pressure_gradient\" splits the liquid's volume flux: it needs "
                      "mean_velocity = \"volume_flux\" (Eq. 11 has no flux to split)");
-  // A shifted grid's end cells are cut by the bottom and the lid; the liquid's momentum (a
-  // staggered grid from the distributor) and the ring split take whole cells.
-  const bool momentum = l.formulation == BuoyancyDragFormulation::pressure_gradient ||
-                        l.added_mass != AddedMass::none;
-  if (l.cell_shift_fraction > 0.0 && momentum)
-    throw InputError("liquid.cell_shift_fraction",
-                     "a shifted grid needs whole cells from the distributor, which the liquid's "
-                     "momentum (formulation = \"pressure_gradient\" or added_mass) has; use 0");
+  // A shifted grid's end cells are cut by the bottom and the lid; the ring split takes whole cells.
   if (l.cell_shift_fraction > 0.0 && l.ring_flux == RingFlux::equal_pressure_gradient)
     throw InputError("liquid.cell_shift_fraction",
                      "a shifted grid's end cells are cut; ring_flux = \"equal_pressure_gradient\" "
