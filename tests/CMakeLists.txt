@@ -86,9 +86,18 @@ add_test(NAME app.sweep_keys COMMAND ${CMAKE_COMMAND} -DLFB=$<TARGET_FILE:lfb_ap
          -P ${CMAKE_CURRENT_SOURCE_DIR}/app/test_sweep_keys.cmake)
 set_tests_properties(app.sweep_keys PROPERTIES LABELS threads)  # its -j 2 pool of jobs
 
+# Under the sanitizers (about ten times slower) the resume test takes five times the time step (the
+# longest its wet-restitution run allows): its kills fall as in the release build, and it ends in
+# a few times its time there.
+if(LFB_SANITIZE)
+  set(resume_time_step_s 5e-5)
+else()
+  set(resume_time_step_s 1e-5)
+endif()
 add_test(NAME app.resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_resume.sh
-         $<TARGET_FILE:lfb_app> ${CMAKE_CURRENT_BINARY_DIR}/resume_work)
-set_tests_properties(app.resume PROPERTIES TIMEOUT 900)
+         $<TARGET_FILE:lfb_app> ${CMAKE_CURRENT_BINARY_DIR}/resume_work ${resume_time_step_s})
+# COST: started first by ctest -j, so that the longest test does not run alone at the end.
+set_tests_properties(app.resume PROPERTIES TIMEOUT 900 COST 300)
 # `lfb report`'s page in headless Chromium (scripts/install-deps.sh installs it; the test fails
 # without it): the figures, the table and the runs not valid in the DOM the browser builds, the
 # page's script run to its end, a screenshot. Labelled browser (`ctest -LE browser` leaves it out);

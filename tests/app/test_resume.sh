@@ -6,16 +6,21 @@
 # keeps timeseries.csv up to its last output interval; checkpoints keep one size however long the
 # run; run.log holds what the run said, its warnings too. profile_series.csv, whose length follows
 # from timeseries.csv's, ends as the uninterrupted run's too.
-# Usage: test_resume.sh LFB WORKDIR
+# Usage: test_resume.sh LFB WORKDIR [TIME_STEP_S]
+# (TIME_STEP_S 1e-5, the case's, unless given: the sanitizer builds take 5e-5, a fifth of the
+# steps, so that their run of 2 s takes about the wall time of the release build's.)
 set -euo pipefail
 source "$(dirname "$0")/helpers.sh"
 lfb=$1
 work=$2
+dt=${3:-1e-5}
+steps_per_s=$(awk -v dt="$dt" 'BEGIN { printf "%d", 1 / dt + 0.5 }')
+checkpoint_steps=$((steps_per_s / 20))  # the checkpoint interval of opts, 0.05 s
 rm -rf "$work" && mkdir -p "$work"
 # The paper's case shortened to 2 s, a checkpoint every 0.05 s (long enough that five kills, each
 # after a random 0-0.4 s more, come before the end even in a fast build).
 opts=(--set time.duration_s=2.0 --set output.checkpoint_interval_s=0.05 --set output.collisions=true
-      --set output.profile_series=true --quiet)
+      --set output.profile_series=true --set time.time_step_s="$dt" --quiet)
 "$lfb" run --out "$work/ref" "${opts[@]}"
 
 same() {  # the outputs of two runs, less what depends on the wall clock or on having resumed
@@ -40,7 +45,7 @@ done <<< "$warnings"
 newest() { ls "$work/killed/checkpoint/"*.ckpt 2>/dev/null | sort | tail -1; }
 # After a SIGKILL, timeseries.csv holds the rows up to the last output interval the run reached,
 # whole: the first bytes of the uninterrupted run's file, a row at t = 0 and every 0.01 s to its
-# last one (no row lost), at least up to the newest checkpoint (a step is 1e-5 s).
+# last one (no row lost), at least up to the newest checkpoint (a step is dt).
 series_kept() {
   local f=$1/timeseries.csv checkpoint=$2
   [ -f "$f" ] || { echo "no timeseries.csv in $1 after SIGKILL">&2; exit 1; }
@@ -53,7 +58,7 @@ series_kept() {
   awk -v t="$last" -v n="$rows" 'BEGIN { exit !(n == int(t / 0.01 + 0.5) + 1) }' ||
     { echo "$f: $rows rows up to t = $last s, expected one every 0.01 s from 0">&2; exit 1; }
   if [ -n "$checkpoint" ]; then step=$(basename "$checkpoint" .ckpt); step=$((10#${step#step_})); fi
-  awk -v t="$last" -v s="$step" 'BEGIN { exit !(t >= s * 1e-5 - 1e-9) }' ||
+  awk -v t="$last" -v s="$step" -v dt="$dt" 'BEGIN { exit !(t >= s * dt - 1e-9) }' ||
     { echo "$f ends at t = $last s, before the checkpoint of step $step">&2; exit 1; }
   echo "$rows"
 }
@@ -82,7 +87,7 @@ interrupt_after_two_checkpoints() {
 }
 
 # Killed five times at random moments, resumed each time. Each resume starts from the newest
-# checkpoint the kill left (so a kill costs at most one checkpoint interval, 0.05 s = 5000 steps),
+# checkpoint the kill left (so a kill costs at most one checkpoint interval, 0.05 s),
 # and removes the temporary file of a write the kill cut short (one is planted before each resume,
 # named as write_file_atomically names them); none is left at the end.
 "$lfb" run --out "$work/killed" "${opts[@]}" & pid=$!
@@ -149,9 +154,9 @@ kill -STOP "$run"; kill -INT "$run"; kill -TERM "$run"; kill -CONT "$run"
 status=0; wait "$run" || status=$?
 [ "$status" -eq 130 ] || { echo "two signals gave exit status $status, expected 130"; exit 1; }
 grep -q "stopped at once" "$work/twice.err" || { echo "the second signal did not quit at once:"; cat "$work/twice.err"; exit 1; }
-for ck in "$work/twice/checkpoint/"*.ckpt; do  # only the periodic ones, every 5000 steps
+for ck in "$work/twice/checkpoint/"*.ckpt; do  # only the periodic ones, every 0.05 s
   step=$(basename "$ck" .ckpt); step=$((10#${step#step_}))
-  ((step % 5000 == 0)) || { echo "a checkpoint at step $step after the second signal"; exit 1; }
+  ((step % checkpoint_steps == 0)) || { echo "a checkpoint at step $step after the second signal"; exit 1; }
 done
 series_kept "$work/twice" "$(ls "$work/twice/checkpoint/"*.ckpt | sort | tail -1)" > /dev/null
 "$lfb" resume "$work/twice" --quiet
@@ -194,6 +199,7 @@ same "$work/ref" "$work/stopped"
 # the paper's redrawn fluctuations, the liquid's flux from the solids'. Stopped by SIGINT after two
 # checkpoints, resumed.
 modes=(--set time.duration_s=1.0 --set output.checkpoint_interval_s=0.05 --quiet
+       --set time.time_step_s="$dt"
        --set contact.restitution_model=\"wet\" --set contact.friction_coefficient=0.3
        --set liquid.drag_coefficient_update=\"interval\" --set liquid.fluctuations=\"redraw\"
        --set liquid.mean_velocity=\"volume_flux\")
@@ -216,7 +222,8 @@ done
 # default case's bed is still settling at 2 s and steady before 6 s. Killed inside the extension
 # (after a checkpoint past 2 s) and resumed, it stops at the same check and gives the same bits.
 ext=(--set time.duration_s=2.0 --set time.max_duration_s=6.0 --set output.checkpoint_interval_s=0.25
-     --set output.collisions=true --set output.profile_series=true --quiet)
+     --set output.collisions=true --set output.profile_series=true --set time.time_step_s="$dt"
+     --quiet)
 "$lfb" run --out "$work/ext_ref" "${ext[@]}"
 summary_number() { grep -o "\"$2\": [0-9.e+-]*" "$1/summary.json" | head -1 | awk '{print $2}'; }
 ran=$(summary_number "$work/ext_ref" simulated_time_s)
@@ -227,7 +234,7 @@ grep -q '"steady_state": "steady"' "$work/ext_ref/summary.json" ||
 "$lfb" run --out "$work/ext" "${ext[@]}" & pid=$!
 for _ in $(seq 1 60000); do
   last=$(ls "$work/ext/checkpoint/"*.ckpt 2>/dev/null | sort | tail -1 || true)
-  [[ -n $last && $(basename "$last") > step_000000200000.ckpt ]] && break
+  [[ -n $last && $(basename "$last") > $(printf 'step_%012d.ckpt' $((2 * steps_per_s))) ]] && break
   kill -0 "$pid" 2>/dev/null || break
   sleep 0.01
 done
