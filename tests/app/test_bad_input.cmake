@@ -156,6 +156,7 @@ set(cases
   "no particles|particles.count: must be between 1 and 100000000, got 0|--set,particles.count=0"
   "a negative count|particles.count: must be between 1 and 100000000, got -5|--set,particles.count=-5"
   "an empty initial state|particles.initial: must be one of 'random', 'file', got ''|--set,particles.initial=\"\""
+  "a particle file with a random start|particles.file: is read only with initial = \"file\"|--set,particles.file=${WORK}/overlap.csv"
   "an unknown particles key|particles.colour: unknown key|--set,particles.colour=\"red\""
   "a misspelt auto|particles.max_initial_overlap_fraction: must be \"auto\" or a number, got 'atuo' (did you mean 'auto'?)|--set,particles.max_initial_overlap_fraction=\"atuo\""
   "insertion above the lid|particles.insertion_height_m: must not exceed column.height_m (0.48 m)|--set,particles.insertion_height_m=1"

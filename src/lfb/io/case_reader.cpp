@@ -348,6 +348,11 @@ void read_particles(const toml::table& root, const std::string& source, Case& c)
     s.fail("insertion_height_m",
            "must not exceed column.height_m (" + fmt_num(c.column.height_m) + " m)");
   if (p.initial == "file" && p.file.empty()) s.fail("file", "is required when initial = \"file\"");
+  // A file with a random start would be ignored: the user most likely meant to start from it.
+  if (p.initial == "random" && !p.file.empty())
+    s.fail("file",
+           "is read only with initial = \"file\" (initial is \"random\"); set "
+           "particles.initial = \"file\" or leave the file out");
   s.finish();
 }
 
