@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The liquid's momentum (model A) beside model B, the pressure share's slip, the inertia and
 # Zuber's added mass, the radially resolved cells with and without the flux split, on the paper's
-# bed (the embedded default case) at one superficial velocity: one run each, time step 1e-4 s
-# (57 steps per contact), and the table of docs/theory.md §4.10-4.11.
+# bed (the embedded default case with the axial kernel and the elastic force, the liquid of the
+# table on record) at one superficial velocity: one run each, time step 1e-4 s (57 steps per
+# contact), and the table of docs/theory.md §4.10-4.11.
 #   scripts/liquid_momentum_table.sh [OUT [U_SF [DURATION_S [SEED]]]]
 set -euo pipefail
 lfb=${LFB:-build/release/lfb}
@@ -26,6 +27,7 @@ names=(B B_mean_share A A_no_inertia A_zuber B_zuber B_rings B_rings_split A_rin
 for name in "${names[@]}"; do
   # shellcheck disable=SC2086  # the variant's --set arguments split on purpose
   "$lfb" run --quiet --force --out "$out/$name" --set seed="$seed" \
+    --set liquid.voidage='"axial_kernel"' --set liquid.elastic_force='"foscolo_gibilaro"' \
     --set liquid.superficial_velocity_m_s="$u" --set time.time_step_s=1e-4 \
     --set time.duration_s="$duration" ${variants[$name]}
 done

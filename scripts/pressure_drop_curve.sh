@@ -4,7 +4,8 @@
 # below u_mf it rises with u_sf through the packed bed, above it stays at the buoyant weight over
 # the area. u_mf is where the packed branch (a u + b u², fitted) meets that plateau; printed beside
 # Wen and Yu's (1966) u_mf for these particles and the Table 1 value (0.06 m/s). Two liquids:
-# the default's (fluctuations and the elastic force on) and the bare drag closure (both off).
+# the axial kernel's with the fluctuations and the elastic force (the liquid of the curve on
+# record, docs/theory.md §4.10) and the bare drag closure (both off).
 #   scripts/pressure_drop_curve.sh [OUT [DURATION_S]]
 set -euo pipefail
 lfb=${LFB:-build/release/lfb}
@@ -14,9 +15,10 @@ mkdir -p "$out"
 velocities="0.01 0.02 0.03 0.04 0.05 0.06 0.07 0.08 0.10 0.12 0.16"
 "$lfb" check 2>&1 | grep -i "u_mf wen" || true
 for variant in default closure; do
-  extra=()
+  extra=(--set liquid.voidage='"axial_kernel"')
+  [ "$variant" = default ] && extra+=(--set liquid.elastic_force='"foscolo_gibilaro"')
   [ "$variant" = closure ] &&
-    extra=(--set liquid.elastic_force='"off"' --set liquid.fluctuations='"off"')
+    extra+=(--set liquid.elastic_force='"off"' --set liquid.fluctuations='"off"')
   for u in $velocities; do
     "$lfb" run --quiet --force --out "$out/$variant/u_$u" --set liquid.superficial_velocity_m_s="$u" \
       --set liquid.formulation='"pressure_gradient"' --set time.time_step_s=1e-4 \

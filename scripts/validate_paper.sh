@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs every sweep of cases/paper/ (the paper's sweep, the voidage models, paper_literal, the
+# Runs every sweep of cases/paper/ (the paper's sweep, the axial kernel with the elastic force, the
+# voidage models, paper_literal, the
 # layering case, the sensitivity sweeps, the voidage waves (with Eq. 11 and with the default), the
 # bed heights, the paper's sweep with Eq. 11, the default before the elastic force, and the voidage
 # models and the waves with the elastic force, the paper as written, the default without the
@@ -40,6 +41,7 @@ run_sweep() {  # FILE NAME [--set KEY=VALUE ...]
 }
 cd "$root"
 run_sweep cases/paper/sweep.toml paper
+run_sweep cases/paper/axial_elastic.toml axial_elastic  # the default before the choice
 for f in cases/paper/voidage/*.toml; do run_sweep "$f" "voidage/$(basename "$f" .toml)"; done
 run_sweep cases/paper/paper_literal.toml paper_literal
 run_sweep cases/paper/layering.toml layering
@@ -63,8 +65,8 @@ run_sweep cases/paper/bed_height.toml bed_height/u0.32_volume_flux \
 for v in axial_kernel own_cell ring_cells; do
   run_sweep cases/paper/volume_flux_models.toml "volume_flux_models/$v" --set liquid.voidage=$v
 done
-run_sweep cases/paper/no_elastic.toml no_elastic  # the default before the elastic force
-run_sweep cases/paper/sweep.toml elastic_particle_kernel --set liquid.voidage=particle_kernel
+run_sweep cases/paper/no_elastic.toml no_elastic  # the default's physics, 3 seeds (2026-12-18)
+run_sweep cases/paper/axial_elastic.toml elastic_particle_kernel --set liquid.voidage=particle_kernel
 for form in consistent paper_literal; do  # the waves with the default, the elastic force
   run_sweep cases/paper/voidage_waves.toml "waves_elastic/${form}_on" --set liquid.formulation=$form \
     --set liquid.mean_velocity=volume_flux --set liquid.voidage=axial_kernel \

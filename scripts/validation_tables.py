@@ -225,15 +225,15 @@ def side_by_side(base, other, name_base, name_other):
                    "empty slab share"], body))
 
 
-DEFAULT_LABEL = "axial kernel σ = 1 d, volume flux, elastic force (default)"
-NO_ELASTIC_LABEL = "particle kernel σ = 1 d, volume flux (the default before)"
+DEFAULT_LABEL = "particle kernel σ = 1 d, volume flux (default)"
+AXIAL_ELASTIC_LABEL = "axial kernel σ = 1 d, volume flux, elastic force (the default before the choice)"
 
 
 def voidage_models(out, default_label):
-    """(sweep folder under OUT, label) of the default sweep, of the default before the elastic
-    force (OUT/no_elastic), of that with Eq. 11 (the mean liquid velocity of every sweep in
+    """(sweep folder under OUT, label) of the default sweep, of the axial kernel with the elastic
+    force (OUT/axial_elastic), of the default with Eq. 11 (the mean liquid velocity of every sweep in
     OUT/voidage/, none with the elastic force) and of each sweep in OUT/voidage/."""
-    models = [("paper", default_label), ("no_elastic", NO_ELASTIC_LABEL),
+    models = [("paper", default_label), ("axial_elastic", AXIAL_ELASTIC_LABEL),
               ("interstitial", "particle kernel σ = 1 d, Eq. 11")]
     vdir = os.path.join(out, "voidage")
     for name in sorted(os.listdir(vdir)) if os.path.isdir(vdir) else []:
@@ -330,7 +330,8 @@ def sensitivity_table(out, base):
                              if b and b[key] else fmt(r[key]))
             cells.append("%d/%d" % (r["valid_runs"], r["seeds"]))
             body.append(cells)
-        text += "**%s** (in brackets: against the default sweep at the same u_sf)\n\n" % name
+        text += ("**%s** (in brackets: against the axial kernel with the elastic force, the liquid it "
+                 "pins, at the same u_sf)\n\n" % name)
         text += table(["u_sf", "eps_s", "θ [m²/s²]", "P direct [Pa]", "P Eq. 19 [Pa]",
                        "f_p-w [Hz]", "valid"], body) + "\n"
     return text
@@ -568,12 +569,12 @@ def bed_height_table(out):
 
 
 def elastic_tables(out, base, before):
-    """The elastic force: the voidage models with it (the default OUT/paper, OUT/elastic_particle_kernel
-    and the other models in OUT/elastic_models/, cases/paper/elastic_models.toml) against Richardson-Zaki,
-    and the default against the default before it, OUT/no_elastic (no elastic force, the particle
-    kernel), point by point."""
+    """The elastic force: the voidage models with it (the axial kernel OUT/axial_elastic,
+    OUT/elastic_particle_kernel and the other models in OUT/elastic_models/,
+    cases/paper/elastic_models.toml) against Richardson-Zaki, and the axial kernel with it (`base`)
+    against the default (`before`: the particle kernel, no elastic force), point by point."""
     us = [r[U] for r in base]
-    models = [("paper", "axial kernel σ = 1 d (default)"),
+    models = [("axial_elastic", "axial kernel σ = 1 d"),
               ("elastic_particle_kernel", "particle kernel σ = 1 d")]
     edir = os.path.join(out, "elastic_models")
     for name in sorted(os.listdir(edir)) if os.path.isdir(edir) else []:
@@ -590,7 +591,7 @@ def elastic_tables(out, base, before):
     text += table(["voidage, with the elastic force"] + ["%.2f" % u for u in us] +
                   ["worst", "points with a flagged run"], body)
     if before is None:
-        return text + "\n(no OUT/no_elastic: the default before not in OUT)\n"
+        return text + "\n(no OUT/paper: the default not in OUT)\n"
     by_u = {r[U]: r for r in before}
     rows = []
     for r in base:
@@ -608,8 +609,8 @@ def elastic_tables(out, base, before):
                      pair("granular_pressure_pa.direct"), pair("granular_pressure_pa.eq19"),
                      pair("wall_collision_frequency_hz"),
                      "%d/%d, %d/%d" % (r["valid_runs"], r["seeds"], b["valid_runs"], b["seeds"])])
-    text += "\n(each pair: the default / the default before, no elastic force and the particle kernel)\n\n"
-    text += table(["u_sf [m/s]", "ε_s default (vs R-Z)", "ε_s before (vs R-Z)", "seen", "wave rms",
+    text += "\n(each pair: the axial kernel with the elastic force / the particle kernel without it, today's default)\n\n"
+    text += table(["u_sf [m/s]", "ε_s axial + elastic (vs R-Z)", "ε_s 3-D kernel (vs R-Z)", "seen", "wave rms",
                    "θ [m²/s²]", "P direct [Pa]", "P Eq. 19 [Pa]", "f_p-w [Hz]", "valid runs"], rows)
     return text
 
@@ -737,8 +738,12 @@ def main():
     print("### Eq. 19 against the exact wall force\n")
     print(estimate_table(base))
     before = read_sweep(os.path.join(out, "no_elastic"))
-    print("### The elastic force (cases/paper/sweep.toml, elastic_models.toml; against no_elastic.toml)\n")
-    print(elastic_tables(out, base, before))
+    # The sections made with the axial kernel and the elastic force (the sensitivity sweeps,
+    # paper_literal, the elastic models) are compared with its sweep, the default before the choice.
+    axial = read_sweep(os.path.join(out, "axial_elastic"))
+    if axial is not None:
+        print("### The elastic force (cases/paper/axial_elastic.toml, elastic_models.toml; against the default)\n")
+        print(elastic_tables(out, axial, base))
     print("### Voidage models: bed eps_s against Richardson–Zaki (v_t) [%] at each u_sf [m/s]\n")
     print("(Eq. 11 and no elastic force unless the row says otherwise)\n")  # cases/paper/voidage/ pins it
     print(voidage_table(out, base))
@@ -757,9 +762,11 @@ def main():
                               ("liquid.formulation=paper_literal",)))
         print(fit_lines(lit))
         print(peaks_table(lit))
-        print(side_by_side(base, lit, "consistent", "paper_literal"))
-    print("### Sensitivity\n")
-    print(sensitivity_table(out, base))
+        if axial is not None:  # paper_literal.toml pins the axial kernel and the elastic force
+            print(side_by_side(axial, lit, "consistent", "paper_literal"))
+    if axial is not None:  # cases/paper/sensitivity/ pins the axial kernel and the elastic force
+        print("### Sensitivity\n")
+        print(sensitivity_table(out, axial))
     # The kinematic speeds take the fit of the sweep with the waves' own liquid model; paper_literal
     # with Eq. 11 has no sweep of its own since paper_literal.toml took the continuity (its fit,
     # on docs/validation.md, was made before), so that column reads "—" for it.
@@ -774,9 +781,9 @@ def main():
     print("### Voidage waves with the liquid's continuity (cases/paper/voidage_waves.toml, "
           "--set liquid.mean_velocity=volume_flux)\n")
     print(waves_tables(out, fits, "waves_volume_flux"))
-    fits = {"consistent": fit_rz(base, 0.12)[:2],
+    fits = {"consistent": fit_rz(axial, 0.12)[:2] if axial is not None else nan2,
             "paper_literal": fit_rz(lit, 0.12)[:2] if lit is not None else nan2}
-    print("### Voidage waves with the default (the elastic force: voidage_waves.toml --set "
+    print("### Voidage waves with the elastic force (voidage_waves.toml --set "
           "liquid.mean_velocity=volume_flux --set liquid.voidage=axial_kernel --set "
           "liquid.elastic_force=foscolo_gibilaro)\n")
     print(waves_tables(out, fits, "waves_elastic"))

@@ -96,7 +96,7 @@ list(LENGTH examples count)
 if(count LESS 8)
   message(FATAL_ERROR "expected the 8 examples of the ladder in cases/examples, found ${count}")
 endif()
-# The examples whose comments promise valid runs (06: steady from 1.3 s; 08: "valid_runs" 2 of 2)
+# The examples whose comments promise valid runs (06: steady from 1.85 s; 08: "valid_runs" 2 of 2)
 # run with --strict, which exits 3 should one not be valid.
 set(strict_examples 06_fluidized_no_fluctuations 08_sweep)
 foreach(example IN LISTS examples)
@@ -175,9 +175,9 @@ message(STATUS "  04 total energy: moved at most ${worst}e-15 J from ${e0} J (al
 particle_value(05_terminal_velocity 1 vz v)
 expect_between("05 vz at t = 0.8 s" ${v} -0.5454 -0.5346)
 
-# 06, 07: the bed's solid fraction near the comments' 0.318 and 0.315 (a statistic of one short
+# 06, 07: the bed's solid fraction near the comments' 0.339 and 0.340 (a statistic of one short
 # run: 10%, a few seed-to-seed spreads).
-foreach(pair "06_fluidized_no_fluctuations;0.286;0.350" "07_fluidized_bed;0.283;0.347")
+foreach(pair "06_fluidized_no_fluctuations;0.305;0.373" "07_fluidized_bed;0.306;0.374")
   list(GET pair 0 run)
   list(GET pair 1 lo)
   list(GET pair 2 hi)

@@ -92,7 +92,7 @@ TEST(FoscoloGibilaroElasticForce, IsPartOfTheLiquidsForceUnlessSwitchedOff) {
   s.fluctuations = FluctuationProcess::off;
   s.voidage = VoidageChoice::axial_kernel;
   s.voidage_sigma_m = 0.0;
-  ASSERT_EQ(s.elastic_force, ElasticForceChoice::foscolo_gibilaro);  // lfb's default
+  ASSERT_EQ(s.elastic_force, ElasticForceChoice::off);  // lfb's default (docs/validation.md)
   auto forces = [&](ElasticForceChoice choice) {
     LiquidSettings t = s;
     t.elastic_force = choice;

@@ -18,11 +18,14 @@
 namespace lfb {
 namespace {
 
+// The liquid of these tests: the axial kernel (the drag reads the cells' profile smoothed by the
+// same S as the liquid's momentum) with the elastic force, lfb's default when they were written.
 Case paper_case(double u_sf, BuoyancyDragFormulation form) {
   Case c;
   c.time.time_step_s = 1e-4;
   c.liquid.enabled = true;
   testing::pin_paper_constants(c.liquid);
+  testing::pin_round2_default_liquid(c.liquid);
   c.liquid.superficial_velocity_m_s = u_sf;
   c.liquid.formulation = form;
   return c;

@@ -78,7 +78,7 @@ struct LiquidSettings {
   bool liquid_inertia = true;
   AddedMass added_mass = AddedMass::none;
   PressureShareSlip pressure_share_slip = PressureShareSlip::whole;
-  ElasticForceChoice elastic_force = ElasticForceChoice::foscolo_gibilaro;  // docs/validation.md
+  ElasticForceChoice elastic_force = ElasticForceChoice::off;  // docs/validation.md
   double elastic_coefficient = FoscoloGibilaroElasticForce::kPaperCoefficient;  // C
   /// The elastic force acts: chosen, with a coefficient above 0.
   bool elastic_force_on() const {
@@ -93,7 +93,7 @@ struct LiquidSettings {
   double update_interval_s = 0.01;
   double cell_height_m = 0.012;
   double cell_shift_fraction = 0.0;  // the cells' faces at (k − s) Δz (docs/artefact_flag.md)
-  VoidageChoice voidage = VoidageChoice::axial_kernel;  // docs/validation.md, issue 6
+  VoidageChoice voidage = VoidageChoice::particle_kernel;  // docs/validation.md
   double voidage_sigma_m = 0.008;  // σ_ε of the axial kernel, σ₃ of the 3-D kernel (1 d)
   int voidage_rings = 2;           // equal-area rings of the ring cells
   RingFlux ring_flux = RingFlux::even;

@@ -8,6 +8,8 @@ do for [format in "svg png"] {
     set terminal pngcairo size 1000,750 enhanced font "Sans,13" background rgb "white"
   }
   set output "fig5_collision_frequency.".format
+  set bmargin 3.9
+  set label 80 "the runs' builds are not known (no point_*/seed_*/summary.json)" at screen 0.005, screen 0.006 offset 0, 0 left front noenhanced font ",8" tc rgb "#5d6d7e"
   set grid lc rgb "#d0d0d0"
   set key box opaque samplen 2
   set mxtics
