@@ -12,6 +12,7 @@ out="${1:-runs/screen}" jobs="${2:-2}"
 values="[0.08, 0.12, 0.16, 0.20, 0.24, 0.28, 0.32]"
 cases=("as_written=$root/cases/paper/as_written.toml")
 for f in "$root"/cases/paper/candidates/*.toml; do
+  [[ $f == *_midpoints.toml ]] && continue  # a candidate's sweep at other velocities, not a candidate
   cases+=("$(basename "$f" .toml)=$f")
 done
 models=()
