@@ -18,8 +18,9 @@
 namespace lfb {
 namespace {
 
-// The liquid of these tests: the axial kernel (the drag reads the cells' profile smoothed by the
-// same S as the liquid's momentum) with the elastic force, lfb's default when they were written.
+// The liquid of these tests: the axial kernel with the elastic force. The drag then reads the
+// voidage from the cells' profile smoothed by the same S as the liquid's momentum, so that the two
+// readings of one bed agree to the few percent the fixed bed's tolerance allows.
 Case paper_case(double u_sf, BuoyancyDragFormulation form) {
   Case c;
   c.time.time_step_s = 1e-4;

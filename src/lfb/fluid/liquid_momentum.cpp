@@ -97,14 +97,21 @@ void LiquidMomentum::smooth_transposed(const std::vector<double>& in,
   }
 }
 
-void LiquidMomentum::update_interval(const Particles& p, const AxialCells& cells) {
-  // Volumes (in whole cells) are smoothed, then each over its cell's own.
-  std::vector<double> raw(cells_);
+void LiquidMomentum::smooth_per_volume(const std::vector<double>& in,
+                                       std::vector<double>& out) const {
+  // What each cell holds (in whole cells) is smoothed, then put over its own volume.
+  std::vector<double> held(cells_);
   for (std::size_t k = 0; k < cells_; ++k)
-    raw[k] = cells.solid_fraction(k) * inside_[k];
-  smooth(raw, eps_);
+    held[k] = in[k] * inside_[k];
+  smooth(held, out);
+  for (std::size_t k = 0; k < cells_; ++k)
+    out[k] /= inside_[k];
+}
+
+void LiquidMomentum::update_interval(const Particles& p, const AxialCells& cells) {
+  smooth_per_volume(cells.solid_fractions(), eps_);
   for (std::size_t k = 0; k < cells_; ++k) {
-    eps_[k] = 1.0 - eps_[k] / inside_[k];
+    eps_[k] = 1.0 - eps_[k];
     if (!(eps_[k] > 0.0))
       throw SimulationError("the liquid's momentum: a cell holds no liquid (solid fraction " +
                             std::to_string(1.0 - eps_[k]) +
@@ -115,13 +122,10 @@ void LiquidMomentum::update_interval(const Particles& p, const AxialCells& cells
 }
 
 void LiquidMomentum::update_convection(const AxialCells& cells) {
-  std::vector<double> raw(cells_);
-  for (std::size_t k = 0; k < cells_; ++k)
-    raw[k] = cells.solid_volume_fluxes()[k] * inside_[k];
-  smooth(raw, q_);
+  smooth_per_volume(cells.solid_volume_fluxes(), q_);
   const double u_sf = s_.superficial_velocity_m_s, rho = s_.density_kg_m3;
   for (std::size_t k = 0; k < cells_; ++k) {
-    q_[k] = u_sf - q_[k] / inside_[k];  // continuity: ε u + j_s = u_sf
+    q_[k] = u_sf - q_[k];  // continuity: ε u + j_s = u_sf
     u_[k] = q_[k] / eps_[k];
   }
   // Momentum flux ρ q²/ε through the faces: pure liquid at u_sf below the distributor and above

@@ -86,6 +86,9 @@ class LiquidMomentum {
   /// The column-stochastic smoothing: out_k = Σ_j S_kj in_j (transpose: out_j = Σ_k S_kj in_k).
   void smooth(const std::vector<double>& in, std::vector<double>& out) const;
   void smooth_transposed(const std::vector<double>& in, std::vector<double>& out) const;
+  /// A per-volume profile (a fraction, a flux) smoothed as the volumes it stands for: on a
+  /// shifted grid each cut cell by its part of a whole cell.
+  void smooth_per_volume(const std::vector<double>& in, std::vector<double>& out) const;
   void build_smoothing(double sigma_m);
   void update_caps(const Particles& p);
   void update_convection(const AxialCells& cells);
